@@ -1,0 +1,6 @@
+//! Physical components: plain Rust types in SI units, each testable on its own.
+
+pub mod clutch_actuator;
+pub mod table;
+pub mod valve;
+pub mod wet_clutch;

@@ -1,0 +1,59 @@
+//! Pressure-control solenoid valve: solenoid current → applied pressure through a static
+//! characteristic (table) and a first-order response.
+
+use super::table::Table1D;
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ValveParams {
+    /// Static characteristic: current [A] → pressure [Pa]. Above the last breakpoint the valve
+    /// delivers its last pressure (the supply limit).
+    pub characteristic: Table1D,
+    /// Time constant of the pressure response [s]; 0 means instantaneous.
+    pub time_constant: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Valve {
+    /// Applied (valve output) pressure [Pa].
+    pub pressure: f64,
+}
+
+impl Valve {
+    /// The valve in steady state for `current`.
+    pub fn steady(params: &ValveParams, current: f64) -> Self {
+        Valve {
+            pressure: params.characteristic.eval(current),
+        }
+    }
+
+    /// Advances by `h` with the current held: the exact solution of the first-order lag.
+    pub fn step(&mut self, params: &ValveParams, current: f64, h: f64) {
+        let target = params.characteristic.eval(current);
+        if params.time_constant <= 0.0 {
+            self.pressure = target;
+        } else {
+            let decay = (-h / params.time_constant).exp();
+            self.pressure = target + (self.pressure - target) * decay;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_order_response_is_exact() {
+        let p = ValveParams {
+            characteristic: Table1D::new(vec![0.0, 1.0], vec![0.0, 1e6], "t").unwrap(),
+            time_constant: 0.01,
+        };
+        let mut v = Valve { pressure: 0.0 };
+        for _ in 0..10 {
+            v.step(&p, 1.0, 0.001);
+        }
+        let exact = 1e6 * (1.0 - (-1.0f64).exp());
+        assert!((v.pressure - exact).abs() < 1e-6 * 1e6);
+    }
+}

@@ -1,0 +1,120 @@
+//! Messages to the host through its logger callback, with the instance name and a category.
+
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
+use std::ffi::CString;
+
+/// Log categories every model description declares, in this order.
+pub const CATEGORIES: [&str; 5] = [
+    "logEvents",
+    "logStatusWarning",
+    "logStatusError",
+    "logStatusFatal",
+    "logCalls",
+];
+pub const EVENTS: usize = 0;
+pub const WARNING: usize = 1;
+pub const ERROR: usize = 2;
+pub const FATAL: usize = 3;
+pub const CALLS: usize = 4;
+
+/// Sends messages to the host. Errors and fatal errors are always sent (a user must learn why a
+/// call failed); the other categories only while debug logging is on for them.
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    enabled: [bool; CATEGORIES.len()],
+}
+
+// SAFETY: the environment pointer is opaque to us; it is only handed back to the host's logger,
+// which the standard requires to be callable from whatever thread uses the instance.
+unsafe impl Send for Logger {}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        let name = CString::new(instance_name.replace('\0', "")).unwrap_or_default();
+        Logger {
+            callback,
+            environment,
+            instance_name: name,
+            enabled: [logging_on; CATEGORIES.len()],
+        }
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("")
+    }
+
+    pub fn is_enabled(&self, category: usize) -> bool {
+        category == ERROR || category == FATAL || self.enabled[category]
+    }
+
+    /// fmi2SetDebugLogging: `categories` empty means all of them.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+        let mut indices = Vec::new();
+        for c in categories {
+            match CATEGORIES.iter().position(|k| k == c) {
+                Some(i) => indices.push(i),
+                None => {
+                    return Err(format!(
+                        "unknown log category \"{c}\"; the categories are {}",
+                        CATEGORIES.join(", ")
+                    ))
+                }
+            }
+        }
+        if indices.is_empty() {
+            self.enabled = [on; CATEGORIES.len()];
+        } else {
+            for i in indices {
+                self.enabled[i] = on;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn log(&self, status: Status, category: usize, message: &str) {
+        if !self.is_enabled(category) {
+            return;
+        }
+        let Some(callback) = self.callback else {
+            // No logger callback: errors must still reach someone.
+            if status >= Status::Error {
+                eprintln!(
+                    "[{}] {}: {message}",
+                    self.instance_name(),
+                    CATEGORIES[category]
+                );
+            }
+            return;
+        };
+        let category = CString::new(CATEGORIES[category]).unwrap_or_default();
+        let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        // SAFETY: the host gave us this callback for this purpose; every pointer passed is a
+        // valid NUL-terminated string that outlives the call, and the format "%s" consumes
+        // exactly the one vararg we pass.
+        unsafe {
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status.c(),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+
+    pub fn error(&self, message: &str) {
+        self.log(Status::Error, ERROR, message);
+    }
+
+    pub fn warning(&self, message: &str) {
+        self.log(Status::Warning, WARNING, message);
+    }
+}

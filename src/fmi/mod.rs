@@ -1,0 +1,11 @@
+//! The FMI 2.0 co-simulation layer: C ABI, instance life cycle, state machine, logging and FMU
+//! state. It knows models only through [`crate::model::Model`] and nothing of physics.
+//! All `unsafe` code of the crate lives here.
+
+mod exports;
+pub mod fmu_state;
+pub mod instance;
+pub mod logger;
+pub mod registry;
+pub mod state_machine;
+pub mod types;

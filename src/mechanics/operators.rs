@@ -1,0 +1,113 @@
+//! Linear operators of the network for one set of locked friction elements and one step length.
+//!
+//! With the permanent constraints and the locked elements stacked as G·ω = 0, the admissible
+//! speeds are ω = N·q (N spans the null space of G). For applied torques f, the accelerations of
+//! the (linearly implicit) step are a = P·f with P = N (Nᵀ M̃ N)⁻¹ Nᵀ, where M̃ = M + h·C + h²·K
+//! adds the damping and stiffness of the couplings; the constraint reactions are λ = R·f with
+//! R = (G Gᵀ)⁺ G (M̃ P − I) (minimum-norm when constraints are redundant). Q projects speeds onto
+//! the constraint set conserving momentum (used when an element locks).
+
+use super::network::{Network, Node};
+use nalgebra::{DMatrix, SymmetricEigen};
+
+#[derive(Debug, Clone)]
+pub struct Operators {
+    /// n × n: accelerations from applied torques.
+    pub p: DMatrix<f64>,
+    /// rows × n: reaction of each constraint row from applied torques.
+    pub r: DMatrix<f64>,
+    /// n × n: momentum-conserving projection of speeds onto the constraint set.
+    pub q: DMatrix<f64>,
+}
+
+fn add_node(row: &mut [f64], node: Node, c: f64) {
+    if let Node::Body(i) = node {
+        row[i] += c;
+    }
+}
+
+/// The modified mass matrix M + h·C + h²·K.
+pub fn modified_mass(net: &Network, h: f64) -> DMatrix<f64> {
+    let n = net.body_count();
+    let mut m = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&net.inertias));
+    for c in &net.couplings {
+        let g = h * c.damping + h * h * c.stiffness;
+        if g == 0.0 {
+            continue;
+        }
+        let mut e = vec![0.0; n];
+        add_node(&mut e, c.a, 1.0);
+        add_node(&mut e, c.b, -1.0);
+        for i in 0..n {
+            for j in 0..n {
+                m[(i, j)] += g * e[i] * e[j];
+            }
+        }
+    }
+    m
+}
+
+pub fn compute(net: &Network, locked: &[bool], h: f64) -> Operators {
+    let n = net.body_count();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    for c in &net.constraints {
+        let mut row = vec![0.0; n];
+        for &(i, v) in c {
+            row[i] += v;
+        }
+        rows.push(row);
+    }
+    // Locked elements follow the permanent constraints, in element order.
+    for (k, f) in net.frictions.iter().enumerate() {
+        if locked[k] {
+            let mut row = vec![0.0; n];
+            add_node(&mut row, f.a, 1.0);
+            add_node(&mut row, f.b, -1.0);
+            rows.push(row);
+        }
+    }
+    let m_rows = rows.len();
+    let g = DMatrix::from_fn(m_rows, n, |i, j| rows[i][j]);
+    let mt = modified_mass(net, h);
+    let minv = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+        n,
+        net.inertias.iter().map(|j| 1.0 / j),
+    ));
+
+    // Null space of G from the eigenvectors of GᵀG with (numerically) zero eigenvalues.
+    let nullspace = if m_rows == 0 {
+        DMatrix::identity(n, n)
+    } else {
+        let gtg = g.transpose() * &g;
+        let eig = SymmetricEigen::new(gtg);
+        let scale = eig.eigenvalues.iter().fold(1.0f64, |a, &b| a.max(b.abs()));
+        let cols: Vec<usize> = (0..n)
+            .filter(|&i| eig.eigenvalues[i].abs() <= 1e-10 * scale)
+            .collect();
+        DMatrix::from_fn(n, cols.len(), |i, j| eig.eigenvectors[(i, cols[j])])
+    };
+    let dof = nullspace.ncols();
+    let p = if dof == 0 {
+        DMatrix::zeros(n, n)
+    } else {
+        let reduced = nullspace.transpose() * &mt * &nullspace;
+        let inv = reduced
+            .clone()
+            .cholesky()
+            .map(|c| c.inverse())
+            .unwrap_or_else(|| reduced.pseudo_inverse(1e-14).expect("pseudo-inverse"));
+        &nullspace * inv * nullspace.transpose()
+    };
+    let (r, q) = if m_rows == 0 {
+        (DMatrix::zeros(0, n), DMatrix::identity(n, n))
+    } else {
+        let ggt = &g * g.transpose();
+        let ggt_pinv = ggt.pseudo_inverse(1e-12).expect("pseudo-inverse");
+        let r = &ggt_pinv * &g * (&mt * &p - DMatrix::identity(n, n));
+        let gmg = &g * &minv * g.transpose();
+        let gmg_pinv = gmg.pseudo_inverse(1e-12).expect("pseudo-inverse");
+        let q = DMatrix::identity(n, n) - &minv * g.transpose() * gmg_pinv * &g;
+        (r, q)
+    };
+    Operators { p, r, q }
+}

@@ -1,0 +1,546 @@
+//! One time step of a rotational network with stick-slip friction.
+//!
+//! Over a step the applied torques (external inputs, the friction torque of slipping elements,
+//! the couplings' spring and damper torques taken linearly implicit) are constant, so every
+//! acceleration is constant and every slip speed is linear in time. The step:
+//!
+//! 1. **State determination.** Elements at zero slip are tried locked. The reaction torque of
+//!    every locked element is the constraint reaction of the whole network; the locked element
+//!    whose reaction most exceeds its static capacity breaks away (slipping in the direction of
+//!    that reaction) and the system is solved again, until every locked element holds and every
+//!    slipping element at zero slip accelerates in its slip direction. Several elements may
+//!    change state in one step.
+//! 2. **Events.** If a slipping element's slip reaches zero within the step, the step is split
+//!    at that instant (found exactly, the slip being linear), the element is locked with a
+//!    momentum-conserving projection of the speeds, and the rest of the step is solved anew.
+//!    An element locks only where its slip reaches zero and unlocks only when its reaction
+//!    exceeds its static capacity: no chattering.
+//!
+//! Work is accounted exactly for the discrete trajectory: friction work per element, work of
+//! the external torques per body, and work into each coupling.
+
+use super::network::{Network, Node};
+use super::operators::{self, Operators};
+use nalgebra::DVector;
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FrictionMode {
+    /// Stuck: both sides turn together; the torque is a constraint reaction.
+    Locked,
+    /// Slipping (or open): the torque is the kinetic capacity, opposing the slip.
+    Slipping,
+}
+
+/// What evolves: speeds, coupling twists and friction modes.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct NetworkState {
+    pub omega: Vec<f64>,
+    pub twist: Vec<f64>,
+    pub mode: Vec<FrictionMode>,
+    /// Slip direction assumed for an element slipping at (numerically) zero slip.
+    pub direction: Vec<f64>,
+}
+
+/// Inputs held over one step.
+pub struct StepInputs<'a> {
+    /// External torque on each body (positive accelerates it forward).
+    pub torque: &'a [f64],
+    /// Speed of each driven node.
+    pub driven_speed: &'a [f64],
+    /// Kinetic torque capacity of each friction element (≥ 0).
+    pub capacity: &'a [f64],
+    /// Static torque capacity of each friction element (≥ kinetic).
+    pub static_capacity: &'a [f64],
+}
+
+/// Results of one step, accumulated over its sub-intervals.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct StepResult {
+    /// Torque each friction element passes from `a` to `b` at the end of the step.
+    pub friction_torque: Vec<f64>,
+    /// Friction work of each element during the step (≥ 0).
+    pub friction_work: Vec<f64>,
+    /// Torque of each coupling at the end of the step (acts −T on `a`, +T on `b`).
+    pub coupling_torque: Vec<f64>,
+    /// Work that flowed into each coupling from its ends during the step.
+    pub coupling_work: Vec<f64>,
+    /// Work of the external torque on each body during the step.
+    pub external_work: Vec<f64>,
+    /// Work done on the network by each driven node during the step.
+    pub driven_work: Vec<f64>,
+    /// Accelerations of the bodies in the last sub-interval.
+    pub acceleration: Vec<f64>,
+    /// Number of lock-up events inside the step.
+    pub lock_events: usize,
+    /// True if the state determination did not settle (degenerate friction configuration).
+    pub unresolved: bool,
+}
+
+/// Scratch space and the operator cache. Not part of the state: rebuilt on demand, and
+/// results do not depend on whether an operator came from the cache.
+#[derive(Debug, Default)]
+pub struct Workspace {
+    cache: HashMap<(u64, u64), Operators>,
+    f: Vec<f64>,
+    a: Vec<f64>,
+    lambda: Vec<f64>,
+    omega0: Vec<f64>,
+}
+
+/// A clone starts with an empty cache: the cache is only a cache, and copying its matrices
+/// would make every fmi2GetFMUstate slow.
+impl Clone for Workspace {
+    fn clone(&self) -> Self {
+        Workspace::default()
+    }
+}
+
+const MAX_CACHE: usize = 512;
+
+impl Workspace {
+    fn operators(&mut self, net: &Network, mode: &[FrictionMode], h: f64) -> &Operators {
+        let mut mask = 0u64;
+        for (k, m) in mode.iter().enumerate() {
+            if *m == FrictionMode::Locked {
+                mask |= 1 << k;
+            }
+        }
+        // Without couplings the operators do not depend on the step length.
+        let h_key = if net.couplings.is_empty() {
+            0
+        } else {
+            h.to_bits()
+        };
+        let key = (mask, h_key);
+        if !self.cache.contains_key(&key) {
+            if self.cache.len() >= MAX_CACHE {
+                self.cache.clear();
+            }
+            let locked: Vec<bool> = mode.iter().map(|m| *m == FrictionMode::Locked).collect();
+            self.cache.insert(key, operators::compute(net, &locked, h));
+        }
+        &self.cache[&key]
+    }
+}
+
+fn speed(node: Node, omega: &[f64], driven: &[f64]) -> f64 {
+    match node {
+        Node::Ground => 0.0,
+        Node::Body(i) => omega[i],
+        Node::Driven(i) => driven[i],
+    }
+}
+
+fn accel(node: Node, a: &[f64]) -> f64 {
+    match node {
+        Node::Body(i) => a[i],
+        _ => 0.0,
+    }
+}
+
+fn add(node: Node, f: &mut [f64], t: f64) {
+    if let Node::Body(i) = node {
+        f[i] += t;
+    }
+}
+
+impl NetworkState {
+    pub fn new(net: &Network, omega: Vec<f64>) -> Self {
+        assert_eq!(omega.len(), net.body_count());
+        NetworkState {
+            omega,
+            twist: vec![0.0; net.couplings.len()],
+            mode: vec![FrictionMode::Slipping; net.frictions.len()],
+            direction: vec![0.0; net.frictions.len()],
+        }
+    }
+
+    pub fn slip(&self, net: &Network, k: usize) -> f64 {
+        let f = &net.frictions[k];
+        speed(f.a, &self.omega, &[]) - speed(f.b, &self.omega, &[])
+    }
+
+    /// Kinetic energy of the bodies.
+    pub fn kinetic_energy(&self, net: &Network) -> f64 {
+        net.inertias
+            .iter()
+            .zip(&self.omega)
+            .map(|(j, w)| 0.5 * j * w * w)
+            .sum()
+    }
+
+    /// Potential energy of the coupling springs.
+    pub fn spring_energy(&self, net: &Network) -> f64 {
+        net.couplings
+            .iter()
+            .zip(&self.twist)
+            .map(|(c, p)| 0.5 * c.stiffness * p * p)
+            .sum()
+    }
+}
+
+/// Numerical zero for slip speeds, relative to the speeds in the system.
+fn slip_epsilon(omega: &[f64]) -> f64 {
+    1e-10 * (1.0 + omega.iter().fold(0.0f64, |m, w| m.max(w.abs())))
+}
+
+/// Advances `state` by `h` seconds. `result` is overwritten.
+pub fn step(
+    net: &Network,
+    state: &mut NetworkState,
+    inputs: &StepInputs,
+    h: f64,
+    ws: &mut Workspace,
+    result: &mut StepResult,
+) {
+    let nf = net.frictions.len();
+    let nc = net.couplings.len();
+    result.reset(net);
+    ws.f.resize(net.body_count(), 0.0);
+    ws.a.resize(net.body_count(), 0.0);
+
+    let mut remaining = h;
+    // Each element can lock at most once per step in exact arithmetic; the bound only guards
+    // against round-off loops.
+    for _ in 0..(2 * nf + 2) {
+        if remaining <= 0.0 {
+            break;
+        }
+        if !determine_modes(net, state, inputs, remaining, ws, result) {
+            result.unresolved = true;
+        }
+        // Earliest lock-up within the remaining time.
+        let eps = slip_epsilon(&state.omega);
+        let mut event: Option<(usize, f64)> = None;
+        for k in 0..nf {
+            if state.mode[k] != FrictionMode::Slipping {
+                continue;
+            }
+            let f = &net.frictions[k];
+            let w = speed(f.a, &state.omega, inputs.driven_speed)
+                - speed(f.b, &state.omega, inputs.driven_speed);
+            let dw = accel(f.a, &ws.a) - accel(f.b, &ws.a);
+            if w.abs() > eps && w * dw < 0.0 {
+                let t = -w / dw;
+                if t < remaining && event.is_none_or(|(_, te)| t < te) {
+                    event = Some((k, t));
+                }
+            }
+        }
+        let dt = match event {
+            Some((_, t)) => {
+                // Couplings make the accelerations depend on the step length: solve again for
+                // the shortened interval (a no-op without couplings).
+                if nc > 0 {
+                    solve(net, state, inputs, t, ws, result);
+                }
+                t
+            }
+            None => remaining,
+        };
+        advance(net, state, inputs, dt, ws, result);
+        if let Some((k, _)) = event {
+            // The slip of k has reached zero: lock it, removing round-off from the speeds.
+            state.mode[k] = FrictionMode::Locked;
+            let ops = ws.operators(net, &state.mode, h);
+            let omega = DVector::from_column_slice(&state.omega);
+            let projected = &ops.q * omega;
+            state.omega.copy_from_slice(projected.as_slice());
+            result.lock_events += 1;
+        }
+        remaining -= dt;
+        if event.is_none() {
+            break;
+        }
+    }
+    // Torques at the end of the step, for the outputs: re-determine at the final state.
+    finish_outputs(net, state, inputs, ws, result);
+}
+
+/// Finds the friction modes and torques at the current instant without advancing (for the
+/// outputs at the start time). `h` is the step length the implicit couplings assume.
+pub fn evaluate(
+    net: &Network,
+    state: &mut NetworkState,
+    inputs: &StepInputs,
+    h: f64,
+    ws: &mut Workspace,
+    result: &mut StepResult,
+) {
+    result.reset(net);
+    ws.f.resize(net.body_count(), 0.0);
+    ws.a.resize(net.body_count(), 0.0);
+    if !determine_modes(net, state, inputs, h, ws, result) {
+        result.unresolved = true;
+    }
+    result.acceleration.copy_from_slice(&ws.a);
+    finish_outputs(net, state, inputs, ws, result);
+}
+
+impl StepResult {
+    fn reset(&mut self, net: &Network) {
+        let (n, nf, nc) = (net.body_count(), net.frictions.len(), net.couplings.len());
+        for (v, len) in [
+            (&mut self.friction_torque, nf),
+            (&mut self.friction_work, nf),
+            (&mut self.coupling_torque, nc),
+            (&mut self.coupling_work, nc),
+            (&mut self.external_work, n),
+            (&mut self.driven_work, net.driven_count),
+            (&mut self.acceleration, n),
+        ] {
+            v.clear();
+            v.resize(len, 0.0);
+        }
+        self.lock_events = 0;
+        self.unresolved = false;
+    }
+}
+
+/// Applied torques (everything but constraint reactions) for a step of length h.
+fn applied_torques(
+    net: &Network,
+    state: &NetworkState,
+    inputs: &StepInputs,
+    h: f64,
+    f: &mut [f64],
+) {
+    f.copy_from_slice(inputs.torque);
+    for (k, c) in net.couplings.iter().enumerate() {
+        let w = speed(c.a, &state.omega, inputs.driven_speed)
+            - speed(c.b, &state.omega, inputs.driven_speed);
+        // Explicit part of the implicit coupling torque k(φ + h·w) + c·w.
+        let t = c.stiffness * (state.twist[k] + h * w) + c.damping * w;
+        add(c.a, f, -t);
+        add(c.b, f, t);
+    }
+    let eps = slip_epsilon(&state.omega);
+    for (k, e) in net.frictions.iter().enumerate() {
+        if state.mode[k] != FrictionMode::Slipping {
+            continue;
+        }
+        let w = speed(e.a, &state.omega, inputs.driven_speed)
+            - speed(e.b, &state.omega, inputs.driven_speed);
+        let s = if w.abs() > eps {
+            w.signum()
+        } else {
+            state.direction[k]
+        };
+        let t = s * inputs.capacity[k];
+        add(e.a, f, -t);
+        add(e.b, f, t);
+    }
+}
+
+/// Solves for accelerations (ws.a) and reactions (ws.lambda) in the current modes.
+fn solve(
+    net: &Network,
+    state: &NetworkState,
+    inputs: &StepInputs,
+    h: f64,
+    ws: &mut Workspace,
+    _result: &mut StepResult,
+) {
+    let n = net.body_count();
+    let mut f = std::mem::take(&mut ws.f);
+    let mut a = std::mem::take(&mut ws.a);
+    let mut lambda = std::mem::take(&mut ws.lambda);
+    applied_torques(net, state, inputs, h, &mut f);
+    let ops = ws.operators(net, &state.mode, h);
+    for i in 0..n {
+        let mut s = 0.0;
+        for j in 0..n {
+            s += ops.p[(i, j)] * f[j];
+        }
+        a[i] = s;
+    }
+    lambda.resize(ops.r.nrows(), 0.0);
+    for (i, l) in lambda.iter_mut().enumerate() {
+        let mut s = 0.0;
+        for j in 0..n {
+            s += ops.r[(i, j)] * f[j];
+        }
+        *l = s;
+    }
+    ws.f = f;
+    ws.a = a;
+    ws.lambda = lambda;
+}
+
+/// Torque element k passes from a to b in the current solution.
+fn element_torque(
+    net: &Network,
+    state: &NetworkState,
+    inputs: &StepInputs,
+    ws: &Workspace,
+    k: usize,
+) -> f64 {
+    match state.mode[k] {
+        FrictionMode::Locked => {
+            // Rows: the permanent constraints, then the locked elements in order.
+            let before = state.mode[..k]
+                .iter()
+                .filter(|m| **m == FrictionMode::Locked)
+                .count();
+            -ws.lambda[net.constraints.len() + before]
+        }
+        FrictionMode::Slipping => {
+            let e = &net.frictions[k];
+            let w = speed(e.a, &state.omega, inputs.driven_speed)
+                - speed(e.b, &state.omega, inputs.driven_speed);
+            let s = if w.abs() > slip_epsilon(&state.omega) {
+                w.signum()
+            } else {
+                state.direction[k]
+            };
+            s * inputs.capacity[k]
+        }
+    }
+}
+
+/// Finds a consistent set of friction modes; returns false if it had to give up.
+fn determine_modes(
+    net: &Network,
+    state: &mut NetworkState,
+    inputs: &StepInputs,
+    h: f64,
+    ws: &mut Workspace,
+    result: &mut StepResult,
+) -> bool {
+    let nf = net.frictions.len();
+    let eps = slip_epsilon(&state.omega);
+    // Elements at zero slip that can hold are tried locked first.
+    for k in 0..nf {
+        if state.mode[k] == FrictionMode::Slipping
+            && state.slip(net, k).abs() <= eps
+            && inputs.static_capacity[k] > 0.0
+        {
+            state.mode[k] = FrictionMode::Locked;
+        }
+    }
+    for _ in 0..(4 * nf + 4) {
+        solve(net, state, inputs, h, ws, result);
+        // 1. The locked element most over its static capacity breaks away.
+        let mut worst: Option<(usize, f64, f64)> = None;
+        for k in 0..nf {
+            if state.mode[k] != FrictionMode::Locked {
+                continue;
+            }
+            let t = element_torque(net, state, inputs, ws, k);
+            let cap = inputs.static_capacity[k];
+            let excess = t.abs() - cap;
+            if excess > 1e-9 * (1.0 + cap) {
+                let ratio = if cap > 0.0 {
+                    t.abs() / cap
+                } else {
+                    f64::INFINITY
+                };
+                if worst.is_none_or(|(_, r, _)| ratio > r) {
+                    worst = Some((k, ratio, t));
+                }
+            }
+        }
+        if let Some((k, _, t)) = worst {
+            state.mode[k] = FrictionMode::Slipping;
+            state.direction[k] = t.signum();
+            continue;
+        }
+        // 2. An element slipping at zero slip must accelerate in its slip direction.
+        let mut changed = false;
+        for k in 0..nf {
+            if state.mode[k] != FrictionMode::Slipping || state.slip(net, k).abs() > eps {
+                continue;
+            }
+            let e = &net.frictions[k];
+            let dw = accel(e.a, &ws.a) - accel(e.b, &ws.a);
+            let dir = state.direction[k];
+            if inputs.capacity[k] > 0.0 && dir != 0.0 && dw * dir < -1e-12 * (1.0 + dw.abs()) {
+                // Friction would reverse the slip it opposes: it cannot slip this way.
+                if inputs.static_capacity[k] > 0.0 {
+                    state.mode[k] = FrictionMode::Locked;
+                } else {
+                    state.direction[k] = -dir;
+                }
+                changed = true;
+                break;
+            }
+            if dir == 0.0 && dw != 0.0 {
+                state.direction[k] = dw.signum();
+                changed = inputs.capacity[k] > 0.0;
+                if changed {
+                    break;
+                }
+            }
+        }
+        if !changed {
+            return true;
+        }
+    }
+    false
+}
+
+/// Moves the state forward by dt with the current accelerations, accounting work.
+fn advance(
+    net: &Network,
+    state: &mut NetworkState,
+    inputs: &StepInputs,
+    dt: f64,
+    ws: &mut Workspace,
+    result: &mut StepResult,
+) {
+    let n = net.body_count();
+    let d = inputs.driven_speed;
+    // Friction torques over this interval (constant) and slips at its start.
+    for k in 0..net.frictions.len() {
+        if state.mode[k] == FrictionMode::Slipping {
+            let e = &net.frictions[k];
+            let w0 = speed(e.a, &state.omega, d) - speed(e.b, &state.omega, d);
+            let dw = accel(e.a, &ws.a) - accel(e.b, &ws.a);
+            let w1 = w0 + dw * dt;
+            let t = element_torque(net, state, inputs, ws, k);
+            // Work of the friction torque against the slip (exact: the slip is linear).
+            result.friction_work[k] += t * 0.5 * (w0 + w1) * dt;
+        }
+    }
+    let mut omega0 = std::mem::take(&mut ws.omega0);
+    omega0.clear();
+    omega0.extend_from_slice(&state.omega);
+    for i in 0..n {
+        state.omega[i] += ws.a[i] * dt;
+        result.external_work[i] += inputs.torque[i] * 0.5 * (omega0[i] + state.omega[i]) * dt;
+    }
+    for (k, c) in net.couplings.iter().enumerate() {
+        let w0 = speed(c.a, &omega0, d) - speed(c.b, &omega0, d);
+        let w1 = speed(c.a, &state.omega, d) - speed(c.b, &state.omega, d);
+        // Linearly implicit: the torque over the interval is the one at its end.
+        let phi1 = state.twist[k] + dt * w1;
+        let t = c.stiffness * phi1 + c.damping * w1;
+        state.twist[k] = phi1;
+        result.coupling_torque[k] = t;
+        result.coupling_work[k] += t * 0.5 * (w0 + w1) * dt;
+        if let Node::Driven(j) = c.a {
+            result.driven_work[j] -= t * d[j] * dt;
+        }
+        if let Node::Driven(j) = c.b {
+            result.driven_work[j] += t * d[j] * dt;
+        }
+    }
+    result.acceleration.copy_from_slice(&ws.a);
+    ws.omega0 = omega0;
+}
+
+/// Friction torques at the end of the step: the reactions of locked elements with the modes
+/// found for the next instant, so that the outputs describe the state reached.
+fn finish_outputs(
+    net: &Network,
+    state: &NetworkState,
+    inputs: &StepInputs,
+    ws: &Workspace,
+    result: &mut StepResult,
+) {
+    for k in 0..net.frictions.len() {
+        result.friction_torque[k] = element_torque(net, state, inputs, ws, k);
+    }
+}

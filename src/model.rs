@@ -1,0 +1,80 @@
+//! The contract between the FMI layer and the models.
+//!
+//! A model is a plain Rust type: it reads its parameters and inputs from [`Values`], advances
+//! its physics, and writes its outputs back. It knows nothing of C, value references or the FMI
+//! state machine; the FMI layer knows nothing of physics.
+
+use crate::variables::{ModelInfo, Values};
+use serde::{de::DeserializeOwned, Serialize};
+
+/// Log categories a model may write to (a subset of those declared in every model
+/// description).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LogCategory {
+    /// Discrete events: lock-up, break-away, shifts, engine starts.
+    Events,
+    /// Something the user should know, that does not stop the simulation.
+    Warning,
+}
+
+/// Where a model's messages go (the FMI layer forwards them to the host's logger).
+pub trait Log {
+    /// Whether messages of this category are wanted, so that a model can skip formatting them.
+    fn enabled(&self, category: LogCategory) -> bool;
+    fn log(&mut self, category: LogCategory, message: &str);
+}
+
+/// A log that discards everything: for unit tests and benchmarks that call models directly.
+pub struct NoLog;
+
+impl Log for NoLog {
+    fn enabled(&self, _: LogCategory) -> bool {
+        false
+    }
+    fn log(&mut self, _: LogCategory, _: &str) {}
+}
+
+/// Logs an event only when the category is enabled (the message is not even formatted otherwise).
+#[macro_export]
+macro_rules! log_event {
+    ($log:expr, $($arg:tt)*) => {
+        if $log.enabled($crate::model::LogCategory::Events) {
+            $log.log($crate::model::LogCategory::Events, &format!($($arg)*));
+        }
+    };
+}
+
+/// Logs a warning only when warnings are enabled.
+#[macro_export]
+macro_rules! log_warning {
+    ($log:expr, $($arg:tt)*) => {
+        if $log.enabled($crate::model::LogCategory::Warning) {
+            $log.log($crate::model::LogCategory::Warning, &format!($($arg)*));
+        }
+    };
+}
+
+/// A simulation model that can be exported as an FMI 2.0 co-simulation FMU.
+///
+/// `Clone` and serde give the FMU state: a clone of the model plus the [`Values`] is everything
+/// needed to continue a simulation bit-identically.
+pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
+    /// The variable table generated from the model description.
+    fn info() -> &'static ModelInfo;
+
+    /// Checks the parameters (the FMI layer has already checked each against its declared
+    /// range; this checks what single ranges cannot, e.g. a table's breakpoints being strictly
+    /// increasing), builds the model in its initial state at `start_time` and writes the
+    /// initial outputs. An error names the offending parameter and what is allowed.
+    fn initialize(values: &mut Values, start_time: f64, log: &mut dyn Log) -> Result<Self, String>;
+
+    /// Advances from `time` to `time + step` with the inputs in `values` held over the step,
+    /// and writes the outputs at the end of the step.
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        time: f64,
+        step: f64,
+        log: &mut dyn Log,
+    ) -> Result<(), String>;
+}

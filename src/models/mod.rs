@@ -1,0 +1,11 @@
+//! The models. Each lives in its own folder with its variables (generated from
+//! `modelDescription/<Model>.xml`) and its documentation; adding a model means adding its
+//! folder, its XML, and one line to [`REGISTRY`].
+
+pub mod clutch;
+mod wet_clutch_params;
+
+use crate::fmi::registry::Registration;
+
+/// Every model this library can instantiate, found by GUID in fmi2Instantiate.
+pub const REGISTRY: &[Registration] = &[Registration::of::<clutch::Clutch>()];
