@@ -396,9 +396,10 @@ fn generate(md: &Md) -> String {
     // One constant per variable, in nested modules following the dotted names
     // ("C1.valve.current[2]" → c1::valve::CURRENT_2), and one array per family
     // `name[1]..name[n]` (c1::valve::CURRENT).
-    type Items = Vec<String>;
-    let mut modules: BTreeMap<Vec<String>, Items> = BTreeMap::new();
-    let mut arrays: BTreeMap<(Vec<String>, String), Vec<(usize, String)>> = BTreeMap::new();
+    type ModulePath = Vec<String>;
+    type ArrayItems = Vec<(usize, String)>;
+    let mut modules: BTreeMap<ModulePath, Vec<String>> = BTreeMap::new();
+    let mut arrays: BTreeMap<(ModulePath, String), ArrayItems> = BTreeMap::new();
     for (i, v) in md.vars.iter().enumerate() {
         let ty = format!("{}Var", v.vtype);
         let parts: Vec<&str> = v.name.split('.').collect();

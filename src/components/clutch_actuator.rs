@@ -46,7 +46,7 @@ impl ActuatorParams {
     /// Checks relations between parameters that single ranges cannot; `prefix` starts the
     /// parameter names in messages (e.g. "C1.").
     pub fn validate(&self, prefix: &str) -> Result<(), String> {
-        if !(self.max_stroke > self.action_point_stroke) {
+        if self.max_stroke <= self.action_point_stroke {
             return Err(format!(
                 "{prefix}maxStroke = {} m must be greater than {prefix}actionPointStroke = {} m",
                 self.max_stroke, self.action_point_stroke
@@ -57,7 +57,7 @@ impl ActuatorParams {
             ("pistonArea", self.piston_area),
             ("plateStiffness", self.plate_stiffness),
         ] {
-            if !(v > 0.0) {
+            if v <= 0.0 {
                 return Err(format!("{prefix}{name} = {v} must be positive"));
             }
         }

@@ -18,7 +18,7 @@ impl Table1D {
             ));
         }
         for (i, w) in x.windows(2).enumerate() {
-            if !(w[1] > w[0]) {
+            if w[1] <= w[0] || w[1].is_nan() || w[0].is_nan() {
                 return Err(format!(
                     "{name}[{}] = {} must be greater than {name}[{}] = {}: breakpoints must be strictly increasing",
                     i + 2,

@@ -46,7 +46,10 @@ pub trait Component: Send {
     fn last_successful_time(&self) -> f64;
 
     /// Stores a snapshot in `reuse` (a state of ours) or in a new allocation; returns it.
-    fn get_fmu_state(&self, reuse: *mut c_void) -> Result<*mut c_void, String>;
+    ///
+    /// # Safety
+    /// `reuse` must be null or a pointer returned by `get_fmu_state`/`deserialize_fmu_state`.
+    unsafe fn get_fmu_state(&self, reuse: *mut c_void) -> Result<*mut c_void, String>;
     /// # Safety
     /// `state` must be null or a pointer returned by `get_fmu_state`/`deserialize_fmu_state`
     /// of an instance of this library that has not been freed.
@@ -453,7 +456,7 @@ impl<M: Model> Component for Instance<M> {
         self.last_successful_time
     }
 
-    fn get_fmu_state(&self, reuse: *mut c_void) -> Result<*mut c_void, String> {
+    unsafe fn get_fmu_state(&self, reuse: *mut c_void) -> Result<*mut c_void, String> {
         if !reuse.is_null() {
             // SAFETY: a non-null *FMUstate on input must be a state returned earlier (FMI 2.0,
             // fmi2GetFMUstate); as_state_box checks that it is ours before using it.

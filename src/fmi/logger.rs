@@ -54,7 +54,9 @@ impl Logger {
         category == ERROR || category == FATAL || self.enabled[category]
     }
 
-    /// fmi2SetDebugLogging: `categories` empty means all of them.
+    /// fmi2SetDebugLogging: `categories` empty means all of them. Switching on a list means
+    /// exactly those categories (FMI 2.0: "only the listed categories shall be output");
+    /// switching off a list switches off those and leaves the others.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         let mut indices = Vec::new();
         for c in categories {
@@ -71,6 +73,9 @@ impl Logger {
         if indices.is_empty() {
             self.enabled = [on; CATEGORIES.len()];
         } else {
+            if on {
+                self.enabled = [false; CATEGORIES.len()];
+            }
             for i in indices {
                 self.enabled[i] = on;
             }

@@ -3,8 +3,11 @@
 //! ideal gears, and clutches whose stuck torque is a constraint reaction of the whole system).
 
 pub mod network;
-mod operators;
+pub mod operators;
 pub mod solver;
 
 pub use network::{Coupling, FrictionElement, Network, Node};
 pub use solver::{FrictionMode, NetworkState, StepInputs, StepResult, Workspace};
+
+#[cfg(test)]
+mod tests;

@@ -47,6 +47,9 @@ pub struct Network {
     pub couplings: Vec<Coupling>,
     pub frictions: Vec<FrictionElement>,
     pub driven_count: usize,
+    /// Internal torque pairs: a torque T given each step acts −T on `a` and +T on `b` (gear
+    /// mesh losses, for instance).
+    pub torque_pairs: Vec<(Node, Node)>,
 }
 
 impl Network {
@@ -125,6 +128,12 @@ impl Network {
             drag_coupling,
         });
         self.frictions.len() - 1
+    }
+
+    /// Adds an internal torque pair and returns its index.
+    pub fn torque_pair(&mut self, a: Node, b: Node) -> usize {
+        self.torque_pairs.push((a, b));
+        self.torque_pairs.len() - 1
     }
 
     pub fn body_count(&self) -> usize {

@@ -47,7 +47,8 @@ pub fn modified_mass(net: &Network, h: f64) -> DMatrix<f64> {
     m
 }
 
-pub fn compute(net: &Network, locked: &[bool], h: f64) -> Operators {
+/// Rows of G: the permanent constraints, then the locked friction elements in order.
+fn constraint_matrix(net: &Network, locked: &[bool]) -> DMatrix<f64> {
     let n = net.body_count();
     let mut rows: Vec<Vec<f64>> = Vec::new();
     for c in &net.constraints {
@@ -66,26 +67,65 @@ pub fn compute(net: &Network, locked: &[bool], h: f64) -> Operators {
             rows.push(row);
         }
     }
-    let m_rows = rows.len();
-    let g = DMatrix::from_fn(m_rows, n, |i, j| rows[i][j]);
+    DMatrix::from_fn(rows.len(), n, |i, j| rows[i][j])
+}
+
+/// Degrees of freedom of the bodies with the given elements locked (couplings ignored).
+pub fn degrees_of_freedom(net: &Network, locked: &[bool]) -> usize {
+    let g = constraint_matrix(net, locked);
+    if g.nrows() == 0 {
+        return net.body_count();
+    }
+    net.body_count() - g.rank(1e-9)
+}
+
+/// Speeds that satisfy the constraints with the given elements locked and come closest to
+/// `guess` in the weighted least-squares sense (weights ≥ 0, e.g. large on shafts whose speed
+/// is known).
+pub fn consistent_speeds(
+    net: &Network,
+    locked: &[bool],
+    guess: &[f64],
+    weights: &[f64],
+) -> Vec<f64> {
+    let n = net.body_count();
+    let g = constraint_matrix(net, locked);
+    let nullspace = null_space(&g, n);
+    if nullspace.ncols() == 0 {
+        return vec![0.0; n];
+    }
+    let w = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(weights));
+    let x = nalgebra::DVector::from_column_slice(guess);
+    let lhs = nullspace.transpose() * &w * &nullspace;
+    let rhs = nullspace.transpose() * &w * x;
+    let q = lhs.pseudo_inverse(1e-14).expect("pseudo-inverse") * rhs;
+    (nullspace * q).as_slice().to_vec()
+}
+
+fn null_space(g: &DMatrix<f64>, n: usize) -> DMatrix<f64> {
+    if g.nrows() == 0 {
+        return DMatrix::identity(n, n);
+    }
+    let gtg = g.transpose() * g;
+    let eig = SymmetricEigen::new(gtg);
+    let scale = eig.eigenvalues.iter().fold(1.0f64, |a, &b| a.max(b.abs()));
+    let cols: Vec<usize> = (0..n)
+        .filter(|&i| eig.eigenvalues[i].abs() <= 1e-10 * scale)
+        .collect();
+    DMatrix::from_fn(n, cols.len(), |i, j| eig.eigenvectors[(i, cols[j])])
+}
+
+pub fn compute(net: &Network, locked: &[bool], h: f64) -> Operators {
+    let n = net.body_count();
+    let g = constraint_matrix(net, locked);
+    let m_rows = g.nrows();
     let mt = modified_mass(net, h);
     let minv = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
         n,
         net.inertias.iter().map(|j| 1.0 / j),
     ));
 
-    // Null space of G from the eigenvectors of GᵀG with (numerically) zero eigenvalues.
-    let nullspace = if m_rows == 0 {
-        DMatrix::identity(n, n)
-    } else {
-        let gtg = g.transpose() * &g;
-        let eig = SymmetricEigen::new(gtg);
-        let scale = eig.eigenvalues.iter().fold(1.0f64, |a, &b| a.max(b.abs()));
-        let cols: Vec<usize> = (0..n)
-            .filter(|&i| eig.eigenvalues[i].abs() <= 1e-10 * scale)
-            .collect();
-        DMatrix::from_fn(n, cols.len(), |i, j| eig.eigenvectors[(i, cols[j])])
-    };
+    let nullspace = null_space(&g, n);
     let dof = nullspace.ncols();
     let p = if dof == 0 {
         DMatrix::zeros(n, n)

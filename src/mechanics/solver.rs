@@ -53,6 +53,8 @@ pub struct StepInputs<'a> {
     pub capacity: &'a [f64],
     /// Static torque capacity of each friction element (≥ kinetic).
     pub static_capacity: &'a [f64],
+    /// Torque of each internal torque pair (−T on `a`, +T on `b`).
+    pub pair_torque: &'a [f64],
 }
 
 /// Results of one step, accumulated over its sub-intervals.
@@ -70,6 +72,11 @@ pub struct StepResult {
     pub external_work: Vec<f64>,
     /// Work done on the network by each driven node during the step.
     pub driven_work: Vec<f64>,
+    /// Work done on the bodies by each internal torque pair during the step (≤ 0 for losses).
+    pub pair_work: Vec<f64>,
+    /// Reaction of each permanent constraint row at the end of the step (for a planetary row
+    /// written with coefficient 1 on the sun, the torque the set applies to the sun).
+    pub constraint_reaction: Vec<f64>,
     /// Accelerations of the bodies in the last sub-interval.
     pub acceleration: Vec<f64>,
     /// Number of lock-up events inside the step.
@@ -289,6 +296,8 @@ impl StepResult {
             (&mut self.coupling_work, nc),
             (&mut self.external_work, n),
             (&mut self.driven_work, net.driven_count),
+            (&mut self.pair_work, net.torque_pairs.len()),
+            (&mut self.constraint_reaction, net.constraints.len()),
             (&mut self.acceleration, n),
         ] {
             v.clear();
@@ -308,6 +317,10 @@ fn applied_torques(
     f: &mut [f64],
 ) {
     f.copy_from_slice(inputs.torque);
+    for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
+        add(a, f, -inputs.pair_torque[k]);
+        add(b, f, inputs.pair_torque[k]);
+    }
     for (k, c) in net.couplings.iter().enumerate() {
         let w = speed(c.a, &state.omega, inputs.driven_speed)
             - speed(c.b, &state.omega, inputs.driven_speed);
@@ -349,20 +362,12 @@ fn solve(
     let mut lambda = std::mem::take(&mut ws.lambda);
     applied_torques(net, state, inputs, h, &mut f);
     let ops = ws.operators(net, &state.mode, h);
-    for i in 0..n {
-        let mut s = 0.0;
-        for j in 0..n {
-            s += ops.p[(i, j)] * f[j];
-        }
-        a[i] = s;
+    for (i, ai) in a.iter_mut().enumerate().take(n) {
+        *ai = f.iter().enumerate().map(|(j, fj)| ops.p[(i, j)] * fj).sum();
     }
     lambda.resize(ops.r.nrows(), 0.0);
     for (i, l) in lambda.iter_mut().enumerate() {
-        let mut s = 0.0;
-        for j in 0..n {
-            s += ops.r[(i, j)] * f[j];
-        }
-        *l = s;
+        *l = f.iter().enumerate().map(|(j, fj)| ops.r[(i, j)] * fj).sum();
     }
     ws.f = f;
     ws.a = a;
@@ -384,7 +389,7 @@ fn element_torque(
                 .iter()
                 .filter(|m| **m == FrictionMode::Locked)
                 .count();
-            -ws.lambda[net.constraints.len() + before]
+            0.0 - ws.lambda[net.constraints.len() + before] // (0.0 − x: no negative zero)
         }
         FrictionMode::Slipping => {
             let e = &net.frictions[k];
@@ -507,9 +512,14 @@ fn advance(
     let mut omega0 = std::mem::take(&mut ws.omega0);
     omega0.clear();
     omega0.extend_from_slice(&state.omega);
-    for i in 0..n {
+    for (i, w0) in omega0.iter().enumerate().take(n) {
         state.omega[i] += ws.a[i] * dt;
-        result.external_work[i] += inputs.torque[i] * 0.5 * (omega0[i] + state.omega[i]) * dt;
+        result.external_work[i] += inputs.torque[i] * 0.5 * (w0 + state.omega[i]) * dt;
+    }
+    for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
+        let w0 = speed(b, &omega0, d) - speed(a, &omega0, d);
+        let w1 = speed(b, &state.omega, d) - speed(a, &state.omega, d);
+        result.pair_work[k] += inputs.pair_torque[k] * 0.5 * (w0 + w1) * dt;
     }
     for (k, c) in net.couplings.iter().enumerate() {
         let w0 = speed(c.a, &omega0, d) - speed(c.b, &omega0, d);
@@ -520,11 +530,13 @@ fn advance(
         state.twist[k] = phi1;
         result.coupling_torque[k] = t;
         result.coupling_work[k] += t * 0.5 * (w0 + w1) * dt;
+        // The coupling pushes `a` with −t and `b` with +t: a driver at `b` receives t·ω, so it
+        // does −t·ω·dt of work on the network (and +t·ω·dt at `a`).
         if let Node::Driven(j) = c.a {
-            result.driven_work[j] -= t * d[j] * dt;
+            result.driven_work[j] += t * d[j] * dt;
         }
         if let Node::Driven(j) = c.b {
-            result.driven_work[j] += t * d[j] * dt;
+            result.driven_work[j] -= t * d[j] * dt;
         }
     }
     result.acceleration.copy_from_slice(&ws.a);
@@ -542,5 +554,8 @@ fn finish_outputs(
 ) {
     for k in 0..net.frictions.len() {
         result.friction_torque[k] = element_torque(net, state, inputs, ws, k);
+    }
+    for (r, l) in result.constraint_reaction.iter_mut().zip(&ws.lambda) {
+        *r = *l;
     }
 }

@@ -3,9 +3,13 @@
 //! folder, its XML, and one line to [`REGISTRY`].
 
 pub mod clutch;
+pub mod gearbox;
 mod wet_clutch_params;
 
 use crate::fmi::registry::Registration;
 
 /// Every model this library can instantiate, found by GUID in fmi2Instantiate.
-pub const REGISTRY: &[Registration] = &[Registration::of::<clutch::Clutch>()];
+pub const REGISTRY: &[Registration] = &[
+    Registration::of::<clutch::Clutch>(),
+    Registration::of::<gearbox::Gearbox>(),
+];

@@ -120,6 +120,7 @@ impl Model for Clutch {
             driven_speed: &[],
             capacity: &capacity,
             static_capacity: &static_capacity,
+            pair_torque: &[],
         };
         solver::evaluate(
             &model.net,
@@ -162,6 +163,7 @@ impl Model for Clutch {
                 driven_speed: &[],
                 capacity: &capacity,
                 static_capacity: &static_capacity,
+                pair_torque: &[],
             };
             solver::step(
                 &self.net,
@@ -175,11 +177,14 @@ impl Model for Clutch {
             if self.locked() != was_locked {
                 let t = time + (k + 1) as f64 * h;
                 if self.locked() {
-                    log_event!(log, "t = {t:.6} s: clutch locked (slip reached zero)");
+                    log_event!(
+                        log,
+                        "clutch locked (slip reached zero) in the sub-step ending at t = {t:.6} s"
+                    );
                 } else {
                     log_event!(
                         log,
-                        "t = {t:.6} s: clutch slips: the torque it must carry exceeds its static capacity {:.3} N·m",
+                        "clutch breaks away in the sub-step ending at t = {t:.6} s: the torque it must carry exceeds its static capacity {:.3} N·m",
                         static_capacity[0]
                     );
                 }

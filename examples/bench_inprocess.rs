@@ -1,0 +1,802 @@
+//! In-process benchmark of the packaged FMUs, driven through the third-party `fmi` crate (0.8)
+//! importer exactly like a co-simulation master would: unzip, parse, dlopen, fmi2DoStep.
+//!
+//! ```text
+//! cargo xtask dist                                   # builds target/fmu/*.fmu
+//! cargo run --release --example bench_inprocess      # full run (~200k steps per case)
+//! cargo run --release --example bench_inprocess -- --quick
+//! ```
+//!
+//! The FMU directory can be overridden with `POWERTRAIN_FMU_DIR` (default `<workspace>/target/fmu`).
+//! The FMU binary itself is whatever `cargo xtask dist` packaged; the profile of this example only
+//! affects the (thin) importer side.
+//!
+//! Adding a model: write `fn bench_<model>(import: &Fmi2Import, opts: &Options, report: &mut
+//! Report) -> Result<(), BoxError>` and add one line to [`DRIVERS`].
+
+use std::error::Error;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use fmi::fmi2::binding::{fmi2Boolean, fmi2ValueReference};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
+use fmi::traits::{FmiImport, FmiStatus};
+
+type BoxError = Box<dyn Error>;
+type Driver = fn(&Fmi2Import, &Options, &mut Report) -> Result<(), BoxError>;
+
+/// The FMUs this benchmark knows how to drive: (model identifier, driver).
+const DRIVERS: &[(&str, Driver)] = &[("Clutch", bench_clutch)];
+
+/// Target cost of one fmi2DoStep at a 1 ms communication step.
+const TARGET_NS_PER_STEP: f64 = 1000.0;
+
+/// Communication step size.
+const H: f64 = 1e-3;
+
+// ---------------------------------------------------------------------------------------------
+// Options and report
+// ---------------------------------------------------------------------------------------------
+
+struct Options {
+    /// Timed steps per doStep case (split into `batches` batches).
+    steps: u64,
+    batches: u64,
+    warmup_steps: u64,
+    /// Repetitions of each scenario (wall-time measurements).
+    scenario_runs: usize,
+}
+
+impl Options {
+    fn from_args() -> Result<Self, BoxError> {
+        let mut opts = Options {
+            steps: 200_000,
+            batches: 20,
+            warmup_steps: 20_000,
+            scenario_runs: 5,
+        };
+        for arg in std::env::args().skip(1) {
+            match arg.as_str() {
+                "--quick" => {
+                    opts.steps = 20_000;
+                    opts.warmup_steps = 2_000;
+                    opts.scenario_runs = 3;
+                }
+                "-h" | "--help" => {
+                    println!("usage: bench_inprocess [--quick]");
+                    std::process::exit(0);
+                }
+                other => return Err(format!("unknown argument {other:?} (try --help)").into()),
+            }
+        }
+        Ok(opts)
+    }
+
+    fn steps_per_batch(&self) -> u64 {
+        (self.steps / self.batches).max(1)
+    }
+}
+
+/// Per-step cost of one doStep case, from `batches` timed batches.
+struct StepRow {
+    fmu: &'static str,
+    case: String,
+    steps: u64,
+    total: Duration,
+    batch_ns_per_step: Vec<f64>,
+    /// Whether this row is judged against [`TARGET_NS_PER_STEP`].
+    headline: bool,
+}
+
+impl StepRow {
+    fn mean_ns(&self) -> f64 {
+        self.total.as_nanos() as f64 / self.steps as f64
+    }
+
+    fn median_ns(&self) -> f64 {
+        median(&self.batch_ns_per_step)
+    }
+
+    fn min_ns(&self) -> f64 {
+        self.batch_ns_per_step
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    fn max_ns(&self) -> f64 {
+        self.batch_ns_per_step.iter().copied().fold(0.0, f64::max)
+    }
+}
+
+/// Wall time of a complete simulated scenario, from several runs.
+struct ScenarioRow {
+    fmu: &'static str,
+    scenario: String,
+    sim_time: f64,
+    steps: u64,
+    /// Loop wall time of each run (set inputs + doStep + get outputs, every step).
+    runs: Vec<Duration>,
+    /// Instantiate + setup + initialization time of each run.
+    setup: Vec<Duration>,
+    note: String,
+}
+
+#[derive(Default)]
+struct Report {
+    imports: Vec<(&'static str, Duration)>,
+    steps: Vec<StepRow>,
+    scenarios: Vec<ScenarioRow>,
+    notes: Vec<String>,
+}
+
+fn median(values: &[f64]) -> f64 {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
+}
+
+fn median_duration(values: &[Duration]) -> Duration {
+    let secs: Vec<f64> = values.iter().map(Duration::as_secs_f64).collect();
+    Duration::from_secs_f64(median(&secs))
+}
+
+fn fmt_duration(d: Duration) -> String {
+    let s = d.as_secs_f64();
+    if s >= 1.0 {
+        format!("{s:.3} s")
+    } else if s >= 1e-3 {
+        format!("{:.3} ms", s * 1e3)
+    } else {
+        format!("{:.1} µs", s * 1e6)
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A thin co-simulation driver (shared by all models)
+// ---------------------------------------------------------------------------------------------
+
+fn vr(import: &Fmi2Import, name: &str) -> Result<fmi2ValueReference, BoxError> {
+    Ok(import
+        .model_description()
+        .model_variable_by_name(name)?
+        .value_reference)
+}
+
+/// One co-simulation instance plus its communication-point counter.
+struct Cs {
+    inst: InstanceCS,
+    /// Completed communication steps; the time is `k * H` (no accumulated rounding drift).
+    k: u64,
+}
+
+/// A saved FMU state together with the communication point it belongs to.
+struct Saved {
+    state: FmuState,
+    k: u64,
+}
+
+impl Cs {
+    /// Instantiates (logging off), sets up the experiment and the `exact` start values, enters
+    /// initialization mode, sets the `inputs`, and exits initialization mode.
+    fn start(
+        import: &Fmi2Import,
+        name: &str,
+        parameters: &[(fmi2ValueReference, f64)],
+        inputs: &[(fmi2ValueReference, f64)],
+    ) -> Result<Self, BoxError> {
+        let mut inst = import.instantiate_cs(name, false, false)?;
+        inst.setup_experiment(None, 0.0, None)?;
+        let (vrs, vals): (Vec<_>, Vec<_>) = parameters.iter().copied().unzip();
+        inst.set_real(&vrs, &vals)?;
+        inst.enter_initialization_mode()?;
+        let (vrs, vals): (Vec<_>, Vec<_>) = inputs.iter().copied().unzip();
+        inst.set_real(&vrs, &vals)?;
+        inst.exit_initialization_mode()?;
+        Ok(Cs { inst, k: 0 })
+    }
+
+    fn time(&self) -> f64 {
+        self.k as f64 * H
+    }
+
+    #[inline]
+    fn step(&mut self) -> Result<(), BoxError> {
+        self.inst.do_step(self.k as f64 * H, H, true)?;
+        self.k += 1;
+        Ok(())
+    }
+
+    /// `n` doSteps and nothing else inside the timed region.
+    fn timed_steps(&mut self, n: u64) -> Result<Duration, BoxError> {
+        let t0 = Instant::now();
+        for _ in 0..n {
+            self.inst.do_step(self.k as f64 * H, H, true)?;
+            self.k += 1;
+        }
+        Ok(t0.elapsed())
+    }
+
+    fn set(&mut self, vr: fmi2ValueReference, value: f64) -> Result<(), BoxError> {
+        self.inst.set_real(&[vr], &[value])?;
+        Ok(())
+    }
+
+    fn get(&mut self, vr: fmi2ValueReference) -> Result<f64, BoxError> {
+        let mut v = [f64::NAN];
+        self.inst.get_real(&[vr], &mut v)?;
+        Ok(v[0])
+    }
+
+    fn get_bool(&mut self, vr: fmi2ValueReference) -> Result<bool, BoxError> {
+        let mut v: [fmi2Boolean; 1] = [0];
+        self.inst.get_boolean(&[vr], &mut v)?;
+        Ok(v[0] != 0)
+    }
+
+    fn save(&mut self) -> Result<Saved, BoxError> {
+        Ok(Saved {
+            state: self.inst.get_fmu_state()?,
+            k: self.k,
+        })
+    }
+
+    fn restore(&mut self, saved: &Saved) -> Result<(), BoxError> {
+        self.inst.set_fmu_state(&saved.state).ok()?;
+        self.k = saved.k;
+        Ok(())
+    }
+}
+
+/// Times `batches` batches; `batch` runs one batch and returns (steps done, time spent in doStep).
+fn time_batches(
+    fmu: &'static str,
+    case: impl Into<String>,
+    batches: u64,
+    headline: bool,
+    mut batch: impl FnMut() -> Result<(u64, Duration), BoxError>,
+) -> Result<StepRow, BoxError> {
+    let mut row = StepRow {
+        fmu,
+        case: case.into(),
+        steps: 0,
+        total: Duration::ZERO,
+        batch_ns_per_step: Vec::new(),
+        headline,
+    };
+    for _ in 0..batches {
+        let (n, d) = batch()?;
+        row.steps += n;
+        row.total += d;
+        row.batch_ns_per_step
+            .push(d.as_nanos() as f64 / n.max(1) as f64);
+    }
+    Ok(row)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Clutch
+// ---------------------------------------------------------------------------------------------
+
+struct ClutchVrs {
+    current: fmi2ValueReference,
+    input_torque: fmi2ValueReference,
+    load_torque: fmi2ValueReference,
+    input_speed_start: fmi2ValueReference,
+    output_speed_start: fmi2ValueReference,
+    input_speed: fmi2ValueReference,
+    output_speed: fmi2ValueReference,
+    slip_speed: fmi2ValueReference,
+    locked: fmi2ValueReference,
+    transmitted_torque: fmi2ValueReference,
+    torque_capacity: fmi2ValueReference,
+    dissipated_energy: fmi2ValueReference,
+}
+
+impl ClutchVrs {
+    fn new(import: &Fmi2Import) -> Result<Self, BoxError> {
+        Ok(Self {
+            current: vr(import, "solenoidCurrent")?,
+            input_torque: vr(import, "inputTorque")?,
+            load_torque: vr(import, "loadTorque")?,
+            input_speed_start: vr(import, "inputSpeedStart")?,
+            output_speed_start: vr(import, "outputSpeedStart")?,
+            input_speed: vr(import, "inputSpeed")?,
+            output_speed: vr(import, "outputSpeed")?,
+            slip_speed: vr(import, "slipSpeed")?,
+            locked: vr(import, "locked")?,
+            transmitted_torque: vr(import, "transmittedTorque")?,
+            torque_capacity: vr(import, "torqueCapacity")?,
+            dissipated_energy: vr(import, "dissipatedEnergy")?,
+        })
+    }
+
+    /// Start speeds (parameters) and constant inputs.
+    fn start(
+        &self,
+        import: &Fmi2Import,
+        name: &str,
+        speeds: (f64, f64),
+        current: f64,
+        torques: (f64, f64),
+    ) -> Result<Cs, BoxError> {
+        Cs::start(
+            import,
+            name,
+            &[
+                (self.input_speed_start, speeds.0),
+                (self.output_speed_start, speeds.1),
+            ],
+            &[
+                (self.current, current),
+                (self.input_torque, torques.0),
+                (self.load_torque, torques.1),
+            ],
+        )
+    }
+}
+
+/// Mixed duty cycle: engine and load torque 20 N·m each, both sides start at 150 rad/s; the
+/// current alternates 0 A (open: the sides drift apart) and 0.8 A (fill, slip, lock) every
+/// 200 ms. Net external torque is zero, so the cycle is periodic and speeds stay bounded.
+const CYCLE_HALF_STEPS: u64 = 200;
+const CYCLE_CURRENT: f64 = 0.8;
+const CYCLE_TORQUE: f64 = 20.0;
+
+fn bench_clutch(import: &Fmi2Import, opts: &Options, report: &mut Report) -> Result<(), BoxError> {
+    const FMU: &str = "Clutch";
+    let v = ClutchVrs::new(import)?;
+    let per_batch = opts.steps_per_batch();
+
+    // --- Mixed cycle ------------------------------------------------------------------------
+    let mut cs = v.start(
+        import,
+        "bench-cycle",
+        (150.0, 150.0),
+        0.0,
+        (CYCLE_TORQUE, CYCLE_TORQUE),
+    )?;
+    // One untimed period to characterize the phase mix.
+    let (mut open, mut slipping, mut locked) = (0u32, 0u32, 0u32);
+    for half in 0..2 {
+        cs.set(v.current, if half == 0 { 0.0 } else { CYCLE_CURRENT })?;
+        for _ in 0..CYCLE_HALF_STEPS {
+            cs.step()?;
+            if cs.get_bool(v.locked)? {
+                locked += 1;
+            } else if cs.get(v.torque_capacity)? > 0.0 {
+                slipping += 1;
+            } else {
+                open += 1;
+            }
+        }
+    }
+    let period = 2 * CYCLE_HALF_STEPS;
+    let pct = |n: u32| 100.0 * f64::from(n) / period as f64;
+    // Warm-up (whole periods so that the timed batches start at a period boundary).
+    let mut half_index = 0u64;
+    let mut run_cycle = |cs: &mut Cs, n: u64| -> Result<Duration, BoxError> {
+        let mut spent = Duration::ZERO;
+        let mut left = n;
+        while left > 0 {
+            let pos = cs.k % CYCLE_HALF_STEPS;
+            if pos == 0 {
+                // Input changes sit outside the timed region.
+                let current = if half_index.is_multiple_of(2) {
+                    0.0
+                } else {
+                    CYCLE_CURRENT
+                };
+                cs.set(v.current, current)?;
+                half_index += 1;
+            }
+            let chunk = (CYCLE_HALF_STEPS - pos).min(left);
+            spent += cs.timed_steps(chunk)?;
+            left -= chunk;
+        }
+        Ok(spent)
+    };
+    run_cycle(&mut cs, opts.warmup_steps.div_ceil(period) * period)?;
+    let row = time_batches(
+        FMU,
+        format!(
+            "doStep, mixed cycle ({:.0}% open, {:.0}% slipping, {:.0}% locked)",
+            pct(open),
+            pct(slipping),
+            pct(locked)
+        ),
+        opts.batches,
+        true,
+        || Ok((per_batch, run_cycle(&mut cs, per_batch)?)),
+    )?;
+    report.steps.push(row);
+    let w_in = cs.get(v.input_speed)?;
+    let w_out = cs.get(v.output_speed)?;
+    if !(w_in.is_finite() && w_out.is_finite() && w_in.abs() < 1000.0 && w_out.abs() < 1000.0) {
+        report.notes.push(format!(
+            "Clutch mixed cycle ended at implausible speeds {w_in} / {w_out} rad/s"
+        ));
+    }
+    drop(cs);
+
+    // --- Steady open clutch (no capacity, constant slip) ------------------------------------
+    let mut cs = v.start(import, "bench-open", (200.0, 0.0), 0.0, (0.0, 0.0))?;
+    cs.timed_steps(opts.warmup_steps)?;
+    let row = time_batches(
+        FMU,
+        "doStep, open (0 A, 200 rad/s slip)",
+        opts.batches,
+        false,
+        || Ok((per_batch, cs.timed_steps(per_batch)?)),
+    )?;
+    report.steps.push(row);
+    drop(cs);
+
+    // --- Slipping under friction (replayed from a saved state) ------------------------------
+    // 400 rad/s of slip at 0.5 A: save as soon as the plates carry torque, measure how many
+    // steps the slip lasts, then time that window again and again from the saved state.
+    let mut cs = v.start(import, "bench-slip", (400.0, 0.0), 0.5, (0.0, 0.0))?;
+    while cs.get(v.torque_capacity)? <= 0.0 {
+        cs.step()?;
+        if cs.time() > 2.0 {
+            return Err("Clutch: torqueCapacity still 0 after 2 s at 0.5 A".into());
+        }
+    }
+    let touch_time = cs.time();
+    let saved = cs.save()?;
+    let mut slip_steps = 0u64;
+    while !cs.get_bool(v.locked)? {
+        cs.step()?;
+        slip_steps += 1;
+        if slip_steps > 100_000 {
+            return Err("Clutch: no lock-up within 100 s of slipping at 0.5 A".into());
+        }
+    }
+    let window = slip_steps.saturating_sub(2).max(1);
+    let replay = |cs: &mut Cs, n: u64| -> Result<(u64, Duration), BoxError> {
+        let (mut done, mut spent) = (0, Duration::ZERO);
+        while done < n {
+            cs.restore(&saved)?; // untimed
+            spent += cs.timed_steps(window)?;
+            done += window;
+        }
+        Ok((done, spent))
+    };
+    replay(&mut cs, opts.warmup_steps)?;
+    let row = time_batches(
+        FMU,
+        format!("doStep, slipping with friction ({window}-step window)"),
+        opts.batches,
+        false,
+        || replay(&mut cs, per_batch),
+    )?;
+    report.steps.push(row);
+    report.notes.push(format!(
+        "Clutch slipping case: torqueCapacity > 0 from t = {touch_time:.3} s, slip lasts \
+         {slip_steps} steps of 1 ms at 0.5 A from 400 rad/s"
+    ));
+    drop(cs);
+
+    // --- Steady locked clutch under torque --------------------------------------------------
+    let mut cs = v.start(
+        import,
+        "bench-locked",
+        (100.0, 100.0),
+        1.0,
+        (CYCLE_TORQUE, CYCLE_TORQUE),
+    )?;
+    while !cs.get_bool(v.locked)? {
+        cs.step()?;
+        if cs.time() > 2.0 {
+            return Err("Clutch: not locked after 2 s at 1 A with equal speeds".into());
+        }
+    }
+    cs.timed_steps(opts.warmup_steps)?;
+    let row = time_batches(
+        FMU,
+        "doStep, locked (1 A, 20 N·m through)",
+        opts.batches,
+        false,
+        || Ok((per_batch, cs.timed_steps(per_batch)?)),
+    )?;
+    report.steps.push(row);
+    if !cs.get_bool(v.locked)? {
+        report
+            .notes
+            .push("Clutch locked case broke away during timing".to_owned());
+    }
+    drop(cs);
+
+    // --- 20 s current ramp (wall time) ------------------------------------------------------
+    let sim_time = 20.0;
+    let n = (sim_time / H).round() as u64;
+    let outputs = [
+        v.input_speed,
+        v.output_speed,
+        v.transmitted_torque,
+        v.torque_capacity,
+    ];
+    let mut row = ScenarioRow {
+        fmu: FMU,
+        scenario: "current ramp 0→1 A from 200/0 rad/s, set+step+get".to_owned(),
+        sim_time,
+        steps: n,
+        runs: Vec::new(),
+        setup: Vec::new(),
+        note: String::new(),
+    };
+    for run in 0..opts.scenario_runs {
+        let t_setup = Instant::now();
+        let mut cs = v.start(import, "bench-ramp", (200.0, 0.0), 0.0, (0.0, 0.0))?;
+        row.setup.push(t_setup.elapsed());
+        let mut out = [0.0; 4];
+        let mut locked: [fmi2Boolean; 1] = [0];
+        let mut lock_time = None;
+        let mut checksum = 0.0;
+        let t_loop = Instant::now();
+        for k in 0..n {
+            let t = k as f64 * H;
+            cs.inst.set_real(&[v.current], &[t / sim_time])?;
+            cs.inst.do_step(t, H, true)?;
+            cs.inst.get_real(&outputs, &mut out)?;
+            cs.inst.get_boolean(&[v.locked], &mut locked)?;
+            checksum += out[2];
+            if locked[0] != 0 && lock_time.is_none() {
+                lock_time = Some(t + H);
+            }
+        }
+        row.runs.push(t_loop.elapsed());
+        cs.k = n;
+        if run == 0 {
+            let energy = cs.get(v.dissipated_energy)?;
+            let slip = cs.get(v.slip_speed)?;
+            row.note = format!(
+                "lock at t = {}, final speed {:.3} rad/s, slip {slip:.1e}, \
+                 dissipated {energy:.1} J (Σ torque {checksum:.3e})",
+                lock_time.map_or("never".to_owned(), |t| format!("{t:.3} s")),
+                out[1],
+            );
+        }
+    }
+    report.scenarios.push(row);
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Main
+// ---------------------------------------------------------------------------------------------
+
+fn fmu_dir() -> PathBuf {
+    match std::env::var_os("POWERTRAIN_FMU_DIR") {
+        Some(dir) => PathBuf::from(dir),
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("target")
+            .join("fmu"),
+    }
+}
+
+fn cpu_model() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_owned())
+        })
+        .unwrap_or_else(|| "unknown CPU".to_owned())
+}
+
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().map(str::to_owned))
+        .unwrap_or_else(|| "?".to_owned())
+}
+
+fn run_driver(
+    name: &'static str,
+    driver: Driver,
+    path: &Path,
+    opts: &Options,
+    report: &mut Report,
+) -> Result<(), BoxError> {
+    let t0 = Instant::now();
+    let import: Fmi2Import = fmi::import::from_path(path)
+        .map_err(|e| format!("fmi crate cannot import {}: {e}", path.display()))?;
+    report.imports.push((name, t0.elapsed()));
+    let md = import.model_description();
+    if let Some(step) = md.default_experiment.as_ref().and_then(|d| d.step_size) {
+        if (step - H).abs() > 1e-15 {
+            report.notes.push(format!(
+                "{name}: DefaultExperiment stepSize is {step} s; this benchmark uses {H} s"
+            ));
+        }
+    }
+    driver(&import, opts, report)
+}
+
+fn print_report(report: &Report) {
+    if !report.imports.is_empty() {
+        println!("\nImport (unzip + parse modelDescription.xml):");
+        for (name, d) in &report.imports {
+            println!("  {name:<14} {}", fmt_duration(*d));
+        }
+    }
+
+    if !report.steps.is_empty() {
+        println!("\nCost of one fmi2DoStep at h = 1 ms (only doStep inside the timed region):\n");
+        let case_w = report
+            .steps
+            .iter()
+            .map(|r| r.case.chars().count())
+            .max()
+            .unwrap_or(4)
+            .max(4);
+        println!(
+            "  {:<8} {:<case_w$} {:>9} {:>8} {:>8} {:>8} {:>8}  (ns/step; median/min/max over batches)",
+            "FMU",
+            "case",
+            "steps",
+            "mean",
+            "median",
+            "min",
+            "max",
+        );
+        println!("  {}", "-".repeat(8 + case_w + 9 + 4 * 9 + 6));
+        for r in &report.steps {
+            println!(
+                "  {:<8} {:<case_w$} {:>9} {:>8.1} {:>8.1} {:>8.1} {:>8.1}",
+                r.fmu,
+                r.case,
+                r.steps,
+                r.mean_ns(),
+                r.median_ns(),
+                r.min_ns(),
+                r.max_ns()
+            );
+        }
+    }
+
+    if !report.scenarios.is_empty() {
+        println!("\nWall time of complete simulations at h = 1 ms (inputs set and outputs read every step):\n");
+        println!(
+            "  {:<8} {:<48} {:>7} {:>7} {:>11} {:>11} {:>9} {:>10} {:>11}",
+            "FMU",
+            "scenario",
+            "sim",
+            "steps",
+            "wall(med)",
+            "wall(min)",
+            "ns/step",
+            "×realtime",
+            "init(med)"
+        );
+        println!(
+            "  {}",
+            "-".repeat(8 + 48 + 7 + 7 + 11 + 11 + 9 + 10 + 11 + 8)
+        );
+        for r in &report.scenarios {
+            let med = median_duration(&r.runs);
+            let min = r.runs.iter().copied().min().unwrap_or_default();
+            println!(
+                "  {:<8} {:<48} {:>5.0} s {:>7} {:>11} {:>11} {:>9.1} {:>10.0} {:>11}",
+                r.fmu,
+                r.scenario,
+                r.sim_time,
+                r.steps,
+                fmt_duration(med),
+                fmt_duration(min),
+                med.as_nanos() as f64 / r.steps as f64,
+                r.sim_time / med.as_secs_f64(),
+                fmt_duration(median_duration(&r.setup)),
+            );
+            if !r.note.is_empty() {
+                println!("  {:<8} ({} runs; run 1: {})", "", r.runs.len(), r.note);
+            }
+        }
+    }
+
+    if !report.notes.is_empty() {
+        println!("\nNotes:");
+        for n in &report.notes {
+            println!("  - {n}");
+        }
+    }
+
+    println!();
+    let headline: Vec<&StepRow> = report.steps.iter().filter(|r| r.headline).collect();
+    if headline.is_empty() {
+        println!("Target ≤ {TARGET_NS_PER_STEP:.0} ns per doStep: not evaluated (no FMU was benchmarked)");
+    }
+    for r in headline {
+        let worst_phase = report
+            .steps
+            .iter()
+            .filter(|s| s.fmu == r.fmu)
+            .map(StepRow::median_ns)
+            .fold(0.0, f64::max);
+        let met = r.median_ns() <= TARGET_NS_PER_STEP && r.mean_ns() <= TARGET_NS_PER_STEP;
+        println!(
+            "Target ≤ {TARGET_NS_PER_STEP:.0} ns per doStep ({}, mixed cycle): mean {:.1} ns, median {:.1} ns \
+             → {} (slowest case median {worst_phase:.1} ns{})",
+            r.fmu,
+            r.mean_ns(),
+            r.median_ns(),
+            if met { "MET" } else { "NOT MET" },
+            if worst_phase <= TARGET_NS_PER_STEP { ", also within target" } else { ", above target" },
+        );
+    }
+}
+
+fn main() -> Result<(), BoxError> {
+    let opts = Options::from_args()?;
+    let dir = fmu_dir();
+    println!(
+        "bench_inprocess: FMUs from {} via the fmi 0.8 importer",
+        dir.display()
+    );
+    println!(
+        "  CPU: {} ({} threads, load average {}); example built {}; {} timed steps per case \
+         in {} batches, {} warm-up steps",
+        cpu_model(),
+        std::thread::available_parallelism().map_or(0, usize::from),
+        load_average(),
+        if cfg!(debug_assertions) {
+            "in DEBUG (use --release)"
+        } else {
+            "in release"
+        },
+        opts.steps,
+        opts.batches,
+        opts.warmup_steps
+    );
+
+    let mut report = Report::default();
+    let mut failures = Vec::new();
+    for &(name, driver) in DRIVERS {
+        let path = dir.join(format!("{name}.fmu"));
+        if !path.is_file() {
+            println!(
+                "  {name}: {} missing (build it with `cargo xtask dist`), skipped",
+                path.display()
+            );
+            continue;
+        }
+        println!("  {name}: benchmarking {} ...", path.display());
+        if let Err(e) = run_driver(name, driver, &path, &opts, &mut report) {
+            println!("  {name}: FAILED: {e}");
+            failures.push(format!("{name}: {e}"));
+        }
+    }
+    if let Ok(entries) = std::fs::read_dir(&dir) {
+        let mut unknown: Vec<String> = entries
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|f| f.ends_with(".fmu"))
+            .filter(|f| !DRIVERS.iter().any(|(n, _)| *f == format!("{n}.fmu")))
+            .collect();
+        unknown.sort();
+        for f in unknown {
+            println!("  {f}: no driver in bench_inprocess yet, skipped");
+        }
+    }
+
+    print_report(&report);
+    if report.imports.is_empty() && failures.is_empty() {
+        return Err(format!(
+            "no FMU found in {}: run `cargo xtask dist` first",
+            dir.display()
+        )
+        .into());
+    }
+    if !failures.is_empty() {
+        return Err(failures.join("; ").into());
+    }
+    Ok(())
+}

@@ -1,0 +1,76 @@
+//! `cargo xtask`: project automation for powertrain-fmu (the rust-analyzer xtask pattern).
+//!
+//! The alias in `.cargo/config.toml` runs this binary; every command is plain Rust calling
+//! `cargo`, `python3` and friends through `std::process::Command`.
+
+mod bench;
+mod dist;
+mod doc;
+mod elf;
+mod libclang;
+mod model;
+mod sha256;
+mod test;
+mod util;
+mod venv;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+usage: cargo xtask <command> [options]
+
+commands:
+  dist            build the cdylib (release) and write target/fmu/<modelName>.fmu
+                  for every modelDescription/*.xml
+  test [--quick]  the whole test suite: environment check, Python venv, cargo fmt,
+                  cargo clippy, dist, cargo test, pytest
+                  --quick  skip cargo fmt and cargo clippy
+  bench [WHICH]   dist, then the benchmarks: examples/bench_inprocess.rs (release)
+                  and tests/python/bench_fmpy.py; WHICH = inprocess | fmpy runs one only
+  venv            create/update the Python venv .venv from tests/python/requirements.txt
+  help            print this text
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some((command, rest)) = args.split_first() else {
+        eprint!("{USAGE}");
+        return ExitCode::from(2);
+    };
+    let rest: Vec<&str> = rest.iter().map(String::as_str).collect();
+
+    let result = match (command.as_str(), rest.as_slice()) {
+        ("help" | "-h" | "--help", _) => {
+            print!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        ("dist", []) => dist::dist().map(|_| ()),
+        ("test", []) => test::test(false),
+        ("test", ["--quick"]) => test::test(true),
+        ("bench", []) => bench::bench(bench::Which::Both),
+        ("bench", ["inprocess"]) => bench::bench(bench::Which::InProcess),
+        ("bench", ["fmpy"]) => bench::bench(bench::Which::Fmpy),
+        ("venv", []) => venv::ensure().map(|_| ()),
+        ("dist" | "test" | "bench" | "venv", extra) => {
+            eprintln!(
+                "error: unexpected argument(s) for `{command}`: {}\n",
+                extra.join(" ")
+            );
+            eprint!("{USAGE}");
+            return ExitCode::from(2);
+        }
+        (other, _) => {
+            eprintln!("error: unknown command `{other}`\n");
+            eprint!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
