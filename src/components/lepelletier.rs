@@ -119,6 +119,23 @@ pub struct GearTrainParams {
 }
 
 impl GearTrainParams {
+    /// Checks that the sets can assemble; `prefix` starts parameter names in messages.
+    pub fn validate(&self, prefix: &str) -> Result<(), String> {
+        if self.ring_teeth <= self.large_sun_teeth || self.large_sun_teeth <= self.small_sun_teeth {
+            return Err(format!(
+                "{prefix}ravigneaux teeth: need smallSunTeeth ({}) < largeSunTeeth ({}) < ringTeeth ({}) for the set to assemble",
+                self.small_sun_teeth, self.large_sun_teeth, self.ring_teeth
+            ));
+        }
+        if self.pgs1_ring_teeth <= self.pgs1_sun_teeth {
+            return Err(format!(
+                "{prefix}pgs1.ringTeeth ({}) must exceed {prefix}pgs1.sunTeeth ({})",
+                self.pgs1_ring_teeth, self.pgs1_sun_teeth
+            ));
+        }
+        Ok(())
+    }
+
     /// PGS1 ratio with the sun held, i0 = 1 + Z_sun/Z_ring.
     pub fn i0(&self) -> f64 {
         1.0 + self.pgs1_sun_teeth / self.pgs1_ring_teeth

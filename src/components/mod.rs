@@ -5,5 +5,6 @@ pub mod lepelletier;
 pub mod shift_control;
 pub mod shift_monitor;
 pub mod table;
+pub mod transmission;
 pub mod valve;
 pub mod wet_clutch;

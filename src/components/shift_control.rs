@@ -42,6 +42,18 @@ pub struct ShiftCalibration {
     pub sync_speed_tolerance: f64,
 }
 
+impl ShiftCalibration {
+    pub fn validate(&self, prefix: &str) -> Result<(), String> {
+        if self.fill_hold_current > self.hold_current {
+            return Err(format!(
+                "{prefix}shift.fillHoldCurrent = {} A must not exceed {prefix}shift.holdCurrent = {} A",
+                self.fill_hold_current, self.hold_current
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// Phase numbers of the interface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {

@@ -4,6 +4,8 @@
 
 pub mod clutch;
 pub mod gearbox;
+
+mod transmission_params;
 mod wet_clutch_params;
 
 use crate::fmi::registry::Registration;

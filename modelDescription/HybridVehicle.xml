@@ -1,0 +1,1562 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="HybridVehicle"
+  guid="{5c1a7f0e-3b2d-4c8e-9a61-2f4d8b7c0303}"
+  description="Hybrid SUV drivetrain and vehicle: ICE, dual mass flywheel, K0 wet clutch, input planetary set with motor-generator, battery, 6-speed Lepelletier gearbox with pressure control, final drive, wheels, brakes and longitudinal dynamics"
+  author="powertrain-fmu developers"
+  version="0.1.0"
+  generationTool="powertrain-fmu"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+
+  <CoSimulation modelIdentifier="HybridVehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="A.s">
+      <BaseUnit A="1" s="1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
+    <Unit name="J/kg">
+      <BaseUnit m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-05"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="W.s/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="W.s2/rad2">
+      <BaseUnit kg="1" m="2" s="-1" rad="-2"/>
+    </Unit>
+    <Unit name="W/(N.m)2">
+      <BaseUnit kg="-1" m="-2" s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="g" factor="1000.0"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="g/s" factor="1000.0"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="cm3" factor="1000000.0"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Discrete events: clutch lock-up and break-away, shifts and their phases, tie-ups"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logCalls" description="Every call of the FMI interface"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-6" stepSize="0.001"/>
+
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="iceOn" valueReference="1" description="Engine enable: the engine fires when cranked above its firing speed and runs while true" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="iceTorqueRequest" valueReference="2" description="Requested net engine torque (brake torque at the crankshaft); below zero: fuel cut" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="mgTorqueRequest" valueReference="3" description="Requested motor-generator torque on its shaft (the sun of the input planetary set); positive accelerates it forward" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="brakeTorqueRequest" valueReference="4" description="Requested friction-brake torque at the wheels (all wheels together)" causality="input" variability="continuous">
+      <Real unit="N.m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="k0SolenoidCurrent" valueReference="5" description="Solenoid current of the K0 clutch valve (locks ring to sun of the input planetary set)" causality="input" variability="continuous">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="gearDemand" valueReference="6" description="Demanded gear: -1 reverse, 0 neutral, 1 to 6" causality="input" variability="discrete">
+      <Integer min="-1" max="6" start="1"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="transmissionLock" valueReference="7" description="Close C1, C2 and C3 together: holds the gearbox input (ICE start by the MG)" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="neutral" valueReference="8" description="Open all gearbox shift elements regardless of gearDemand" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="roadGrade" valueReference="9" description="Road grade angle, positive uphill" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0.0"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="gearbox.C1.solenoidCurrentCommand" valueReference="10" description="Solenoid current command of gearbox element C1, used when gearbox.externalValveControl is true" causality="input" variability="continuous">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="gearbox.C2.solenoidCurrentCommand" valueReference="11" description="Solenoid current command of gearbox element C2, used when gearbox.externalValveControl is true" causality="input" variability="continuous">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="gearbox.C3.solenoidCurrentCommand" valueReference="12" description="Solenoid current command of gearbox element C3, used when gearbox.externalValveControl is true" causality="input" variability="continuous">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="gearbox.B1.solenoidCurrentCommand" valueReference="13" description="Solenoid current command of gearbox element B1, used when gearbox.externalValveControl is true" causality="input" variability="continuous">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="gearbox.B2.solenoidCurrentCommand" valueReference="14" description="Solenoid current command of gearbox element B2, used when gearbox.externalValveControl is true" causality="input" variability="continuous">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="vehicle.mass" valueReference="15" description="Vehicle mass (mid-size hybrid SUV, spec section 5: 2000-2200 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1.0" max="100000.0" start="2150.0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="vehicle.dragArea" valueReference="16" description="Drag coefficient times frontal area Cd*A (spec section 5: 0.9-1.05 m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0.0" max="20.0" start="0.98"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="vehicle.rollingResistance" valueReference="17" description="Rolling resistance coefficient (spec section 5: 0.009-0.012)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.1" start="0.01"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="vehicle.wheelRadius" valueReference="18" description="Dynamic rolling radius of the tyres (spec section 5: 0.35-0.37 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.05" max="2.0" start="0.36"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="vehicle.wheelInertia" valueReference="19" description="Inertia of one wheel with tyre, brake disc and half shaft (spec section 5: 0.8-1.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="100.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="vehicle.wheelCount" valueReference="20" description="Number of wheels" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="20" start="4"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="vehicle.airDensity" valueReference="21" description="Density of the air" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.5" max="2.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="vehicle.speedStart" valueReference="22" description="Vehicle speed at the start time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="0.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="finalDrive.ratio" valueReference="23" description="Final drive ratio, gearbox output speed / wheel speed (spec section 5: 3.2-3.9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="20.0" start="3.5"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="finalDrive.efficiency" valueReference="24" description="Efficiency of final drive and differential; 1 is lossless" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="1.0" start="0.97"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="finalDrive.inertia" valueReference="25" description="Inertia of the gearbox output shaft, final drive pinion and propeller shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-05" max="10.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="brake.maxTorque" valueReference="26" description="Largest friction-brake torque of all wheels together; larger requests are limited (and reported)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000000.0" start="9000.0"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="ice.fullLoad.speed[1]" valueReference="27" description="Engine speed breakpoint 1 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="ice.fullLoad.speed[2]" valueReference="28" description="Engine speed breakpoint 2 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="83.8"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="ice.fullLoad.speed[3]" valueReference="29" description="Engine speed breakpoint 3 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="104.7"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="ice.fullLoad.speed[4]" valueReference="30" description="Engine speed breakpoint 4 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="209.4"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="ice.fullLoad.speed[5]" valueReference="31" description="Engine speed breakpoint 5 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="314.2"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="ice.fullLoad.speed[6]" valueReference="32" description="Engine speed breakpoint 6 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="471.2"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="ice.fullLoad.speed[7]" valueReference="33" description="Engine speed breakpoint 7 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="628.3"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="ice.fullLoad.speed[8]" valueReference="34" description="Engine speed breakpoint 8 of the full-load torque curve (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="680.7"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="ice.fullLoad.torque[1]" valueReference="35" description="Full-load net engine torque at speed breakpoint 1 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="ice.fullLoad.torque[2]" valueReference="36" description="Full-load net engine torque at speed breakpoint 2 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="180.0"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="ice.fullLoad.torque[3]" valueReference="37" description="Full-load net engine torque at speed breakpoint 3 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="230.0"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="ice.fullLoad.torque[4]" valueReference="38" description="Full-load net engine torque at speed breakpoint 4 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="330.0"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="ice.fullLoad.torque[5]" valueReference="39" description="Full-load net engine torque at speed breakpoint 5 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="330.0"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="ice.fullLoad.torque[6]" valueReference="40" description="Full-load net engine torque at speed breakpoint 6 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="330.0"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="ice.fullLoad.torque[7]" valueReference="41" description="Full-load net engine torque at speed breakpoint 7 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="260.0"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="ice.fullLoad.torque[8]" valueReference="42" description="Full-load net engine torque at speed breakpoint 8 (about 150 kW, 330 N.m from 2000 to 4500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="ice.inertia" valueReference="43" description="Inertia of the crank train (spec section 5: 0.10-0.20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0001" max="10.0" start="0.15"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="ice.timeConstant" valueReference="44" description="Time constant of the first-order torque response" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="5.0" start="0.08"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="ice.idleSpeed" valueReference="45" description="Idle speed held by the idle speed control (800 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="10.0" max="500.0" start="83.8"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="ice.idleGain" valueReference="46" description="Proportional gain of the idle speed control" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10000.0" start="4.0"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="ice.idleIntegralGain" valueReference="47" description="Integral gain of the idle speed control" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0.0" max="100000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="ice.firingSpeed" valueReference="48" description="Speed the crankshaft must be cranked above for the engine to fire (400 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="1.0" max="500.0" start="41.9"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="ice.stallSpeed" valueReference="49" description="Speed below which a running engine stalls (300 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="500.0" start="31.4"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="ice.maxSpeed" valueReference="50" description="Speed limiter: fuel is cut above this speed (6500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="50.0" max="2000.0" start="680.7"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="ice.frictionTorque" valueReference="51" description="Constant part of the engine friction and pumping torque (acts also when off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="ice.viscousFriction" valueReference="52" description="Speed-proportional part of the engine friction torque" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="100.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="ice.indicatedEfficiency" valueReference="53" description="Indicated efficiency of the Willans line: fuel power = indicated power / efficiency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="0.7" start="0.4"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="ice.fuelHeatingValue" valueReference="54" description="Lower heating value of the fuel (petrol 43 MJ/kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J/kg" min="1000000.0" max="150000000.0" start="43000000.0"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="ice.fuelDensity" valueReference="55" description="Fuel density (petrol 745 kg/m3), for consumption in litres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="100.0" max="2000.0" start="745.0"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="dmf.primaryInertia" valueReference="56" description="Primary flywheel inertia (spec section 5: 0.08-0.15)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0001" max="10.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="dmf.secondaryInertia" valueReference="57" description="Secondary flywheel inertia with the ring of the input planetary set (spec section 5: 0.04-0.08)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0001" max="10.0" start="0.06"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="dmf.stiffness" valueReference="58" description="Torsional stiffness of the dual-mass-flywheel arc springs (about 10 N.m/deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="1.0" max="10000000.0" start="600.0"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="dmf.damping" valueReference="59" description="Damping of the dual mass flywheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10000.0" start="3.0"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="inputPgs.sunTeeth" valueReference="60" description="Teeth of the input planetary sun (on the MG rotor)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="5" max="500" start="28"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="inputPgs.ringTeeth" valueReference="61" description="Teeth of the input planetary ring (on the DMF secondary)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="10" max="1000" start="67"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="inputPgs.meshEfficiency" valueReference="62" description="Basic (carrier-fixed) mesh efficiency of the input planetary set; 1 is lossless" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="1.0" start="0.985"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="inputPgs.carrierInertia" valueReference="63" description="Inertia of the input planetary carrier with the gearbox input shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-05" max="10.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="mg.inertia" valueReference="64" description="Rotor inertia with the sun of the input planetary set (spec section 5: 0.03-0.08)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0001" max="10.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="mg.maxTorque" valueReference="65" description="Peak torque up to the base speed (spec section 5: 200-250 N.m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="5000.0" start="240.0"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="mg.maxPower" valueReference="66" description="Peak power above the base speed (about 40 kW; base speed = maxPower/maxTorque, 1670 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0.0" max="1000000.0" start="42000.0"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="mg.maxSpeed" valueReference="67" description="Largest speed (7000 rpm); above it the machine gives no torque" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="10.0" max="5000.0" start="733.0"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="mg.copperLossCoefficient" valueReference="68" description="Copper loss per squared torque: P = k*T^2 (2.3 kW at 240 N.m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(N.m)2" min="0.0" max="10.0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="mg.ironLossCoefficient" valueReference="69" description="Iron loss per squared speed: P = k*w^2 (0.8 kW at 7000 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W.s2/rad2" min="0.0" max="10.0" start="0.0015"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="mg.frictionLossCoefficient" valueReference="70" description="Bearing friction loss per speed: P = k*|w|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W.s/rad" min="0.0" max="100.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="battery.ocv.soc[1]" valueReference="71" description="State-of-charge breakpoint 1 of the open-circuit voltage table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="battery.ocv.soc[2]" valueReference="72" description="State-of-charge breakpoint 2 of the open-circuit voltage table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="battery.ocv.soc[3]" valueReference="73" description="State-of-charge breakpoint 3 of the open-circuit voltage table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="battery.ocv.soc[4]" valueReference="74" description="State-of-charge breakpoint 4 of the open-circuit voltage table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.8"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="battery.ocv.soc[5]" valueReference="75" description="State-of-charge breakpoint 5 of the open-circuit voltage table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="battery.ocv.voltage[1]" valueReference="76" description="Open-circuit voltage at state-of-charge breakpoint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="1.0" max="2000.0" start="240.0"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="battery.ocv.voltage[2]" valueReference="77" description="Open-circuit voltage at state-of-charge breakpoint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="1.0" max="2000.0" start="262.0"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="battery.ocv.voltage[3]" valueReference="78" description="Open-circuit voltage at state-of-charge breakpoint 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="1.0" max="2000.0" start="270.0"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="battery.ocv.voltage[4]" valueReference="79" description="Open-circuit voltage at state-of-charge breakpoint 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="1.0" max="2000.0" start="278.0"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="battery.ocv.voltage[5]" valueReference="80" description="Open-circuit voltage at state-of-charge breakpoint 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="1.0" max="2000.0" start="292.0"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="battery.capacity" valueReference="81" description="Charge capacity (6.5 Ah: about 1.75 kWh at 270 V)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A.s" min="0.0" max="100000000.0" start="23400.0"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="battery.resistance" valueReference="82" description="Internal resistance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" min="0.0" max="100.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="battery.maxDischargeCurrent" valueReference="83" description="Largest discharge current" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="5000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="battery.maxChargeCurrent" valueReference="84" description="Largest charge current" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="5000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="battery.maxDischargePower" valueReference="85" description="Largest discharge power at the terminals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0.0" max="10000000.0" start="45000.0"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="battery.maxChargePower" valueReference="86" description="Largest charge power at the terminals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0.0" max="10000000.0" start="35000.0"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="battery.socMin" valueReference="87" description="Lowest usable state of charge: no discharge below it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="battery.socMax" valueReference="88" description="Highest usable state of charge: no charge above it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.85"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="battery.socStart" valueReference="89" description="State of charge at the start time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.6"/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="battery.auxiliaryPower" valueReference="90" description="Electrical load of the auxiliaries (always drawn from the battery)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0.0" max="100000.0" start="400.0"/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="k0.valve.current[1]" valueReference="91" description="K0 clutch: solenoid current breakpoint 1 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="k0.valve.current[2]" valueReference="92" description="K0 clutch: solenoid current breakpoint 2 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="k0.valve.current[3]" valueReference="93" description="K0 clutch: solenoid current breakpoint 3 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.325"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="k0.valve.current[4]" valueReference="94" description="K0 clutch: solenoid current breakpoint 4 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.55"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="k0.valve.current[5]" valueReference="95" description="K0 clutch: solenoid current breakpoint 5 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.775"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="k0.valve.current[6]" valueReference="96" description="K0 clutch: solenoid current breakpoint 6 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="k0.valve.pressure[1]" valueReference="97" description="K0 clutch: applied (valve output) pressure at breakpoint 1 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="k0.valve.pressure[2]" valueReference="98" description="K0 clutch: applied (valve output) pressure at breakpoint 2 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="k0.valve.pressure[3]" valueReference="99" description="K0 clutch: applied (valve output) pressure at breakpoint 3 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="437500.0"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="k0.valve.pressure[4]" valueReference="100" description="K0 clutch: applied (valve output) pressure at breakpoint 4 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="875000.0"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="k0.valve.pressure[5]" valueReference="101" description="K0 clutch: applied (valve output) pressure at breakpoint 5 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1312500.0"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="k0.valve.pressure[6]" valueReference="102" description="K0 clutch: applied (valve output) pressure at breakpoint 6 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1750000.0"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="k0.valve.timeConstant" valueReference="103" description="K0 clutch: first-order time constant of the valve pressure response (0: instantaneous)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="k0.flowConductance" valueReference="104" description="K0 clutch: laminar conductance of valve and feed line, flow = conductance * (applied - chamber pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="1e-14" max="1e-06" start="2.5e-10"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="k0.clearanceVolume" valueReference="105" description="K0 clutch: oil volume of lines and gaps that must fill before the piston moves" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" min="0.0" max="0.001" start="5e-06"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="k0.pistonArea" valueReference="106" description="K0 clutch: effective hydraulic area of the piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-05" max="0.1" start="0.00593"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="k0.actionPointStroke" valueReference="107" description="K0 clutch: piston stroke at which the plates touch (action or kiss point)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.05" start="0.0015"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="k0.maxStroke" valueReference="108" description="K0 clutch: piston stroke at the mechanical end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-05" max="0.05" start="0.003"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="k0.returnSpringPreload" valueReference="109" description="K0 clutch: return spring force at zero stroke" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="500.0"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="k0.returnSpringRate" valueReference="110" description="K0 clutch: return spring rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="1000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="k0.plateStiffness" valueReference="111" description="K0 clutch: pseudo-stiffness of the plate pack beyond the action point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000.0" max="1000000000000.0" start="20000000.0"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="k0.pistonDamping" valueReference="112" description="K0 clutch: viscous damping of the piston (force = damping * stroke rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="k0.pistonFriction" valueReference="113" description="K0 clutch: Coulomb friction force of the piston seals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="k0.frictionSurfaces" valueReference="114" description="K0 clutch: number of friction surfaces n in T_c = n p_eff A R mu" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="8"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="k0.effectiveRadius" valueReference="115" description="K0 clutch: effective friction radius R of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="1.0" start="0.075"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="k0.frictionCoefficient" valueReference="116" description="K0 clutch: kinetic (slipping) friction coefficient mu of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.12"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="k0.staticFrictionRatio" valueReference="117" description="K0 clutch: static over kinetic friction coefficient; a locked element holds up to this times the kinetic capacity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="k0.dragCoefficient" valueReference="118" description="K0 clutch: viscous drag torque per slip speed of the open wet clutch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="gearbox.pgs1.sunTeeth" valueReference="119" description="Teeth of the PGS1 sun (fixed to the housing); the report's 46 is inconsistent with its ratios, see documentation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="5" max="500" start="29"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="gearbox.pgs1.ringTeeth" valueReference="120" description="Teeth of the PGS1 ring (driven by the input shaft)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="10" max="1000" start="61"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="gearbox.ravigneaux.smallSunTeeth" valueReference="121" description="Teeth of the Ravigneaux small sun (double-pinion path)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="5" max="500" start="28"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="gearbox.ravigneaux.largeSunTeeth" valueReference="122" description="Teeth of the Ravigneaux large sun (single-pinion path)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="5" max="500" start="32"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="gearbox.ravigneaux.ringTeeth" valueReference="123" description="Teeth of the Ravigneaux ring (the gearbox output)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="10" max="1000" start="67"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="gearbox.pgs1.meshEfficiency" valueReference="124" description="Basic (carrier-fixed) mesh efficiency of PGS1; 1 is lossless" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="1.0" start="0.985"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="gearbox.ravigneaux.meshEfficiency" valueReference="125" description="Basic (carrier-fixed) mesh efficiency of each Ravigneaux path; 1 is lossless" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="1.0" start="0.98"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="gearbox.pgs1CarrierInertia" valueReference="126" description="Inertia of the PGS1 carrier with the C2 and C3 drums" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-05" max="10.0" start="0.015"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="gearbox.ravigneauxCarrierInertia" valueReference="127" description="Inertia of the Ravigneaux carrier with its planets (reduced to the carrier)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-05" max="10.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="gearbox.smallSunInertia" valueReference="128" description="Inertia of the small sun with the C2 hub" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-05" max="10.0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="gearbox.largeSunInertia" valueReference="129" description="Inertia of the large sun with the C3 hub and B1 disc carrier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-05" max="10.0" start="0.008"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="gearbox.externalValveControl" valueReference="130" description="False: the built-in pressure control runs the shifts; true: the inputs X.solenoidCurrentCommand drive the valves" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="gearbox.C1.valve.current[1]" valueReference="131" description="Shift element C1: solenoid current breakpoint 1 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="gearbox.C1.valve.current[2]" valueReference="132" description="Shift element C1: solenoid current breakpoint 2 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="gearbox.C1.valve.current[3]" valueReference="133" description="Shift element C1: solenoid current breakpoint 3 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.325"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="gearbox.C1.valve.current[4]" valueReference="134" description="Shift element C1: solenoid current breakpoint 4 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.55"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="gearbox.C1.valve.current[5]" valueReference="135" description="Shift element C1: solenoid current breakpoint 5 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.775"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="gearbox.C1.valve.current[6]" valueReference="136" description="Shift element C1: solenoid current breakpoint 6 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="gearbox.C1.valve.pressure[1]" valueReference="137" description="Shift element C1: applied (valve output) pressure at breakpoint 1 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="gearbox.C1.valve.pressure[2]" valueReference="138" description="Shift element C1: applied (valve output) pressure at breakpoint 2 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="gearbox.C1.valve.pressure[3]" valueReference="139" description="Shift element C1: applied (valve output) pressure at breakpoint 3 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="437500.0"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="gearbox.C1.valve.pressure[4]" valueReference="140" description="Shift element C1: applied (valve output) pressure at breakpoint 4 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="875000.0"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="gearbox.C1.valve.pressure[5]" valueReference="141" description="Shift element C1: applied (valve output) pressure at breakpoint 5 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1312500.0"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="gearbox.C1.valve.pressure[6]" valueReference="142" description="Shift element C1: applied (valve output) pressure at breakpoint 6 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1750000.0"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="gearbox.C1.valve.timeConstant" valueReference="143" description="Shift element C1: first-order time constant of the valve pressure response (0: instantaneous)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="gearbox.C1.flowConductance" valueReference="144" description="Shift element C1: laminar conductance of valve and feed line, flow = conductance * (applied - chamber pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="1e-14" max="1e-06" start="2.5e-10"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="gearbox.C1.clearanceVolume" valueReference="145" description="Shift element C1: oil volume of lines and gaps that must fill before the piston moves" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" min="0.0" max="0.001" start="5e-06"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="gearbox.C1.pistonArea" valueReference="146" description="Shift element C1: effective hydraulic area of the piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-05" max="0.1" start="0.00593"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="gearbox.C1.actionPointStroke" valueReference="147" description="Shift element C1: piston stroke at which the plates touch (action or kiss point)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.05" start="0.0015"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="gearbox.C1.maxStroke" valueReference="148" description="Shift element C1: piston stroke at the mechanical end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-05" max="0.05" start="0.003"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="gearbox.C1.returnSpringPreload" valueReference="149" description="Shift element C1: return spring force at zero stroke" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="500.0"/>
+    </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="gearbox.C1.returnSpringRate" valueReference="150" description="Shift element C1: return spring rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="1000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="gearbox.C1.plateStiffness" valueReference="151" description="Shift element C1: pseudo-stiffness of the plate pack beyond the action point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000.0" max="1000000000000.0" start="20000000.0"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="gearbox.C1.pistonDamping" valueReference="152" description="Shift element C1: viscous damping of the piston (force = damping * stroke rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="gearbox.C1.pistonFriction" valueReference="153" description="Shift element C1: Coulomb friction force of the piston seals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="gearbox.C1.frictionSurfaces" valueReference="154" description="Shift element C1: number of friction surfaces n in T_c = n p_eff A R mu" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="10"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="gearbox.C1.effectiveRadius" valueReference="155" description="Shift element C1: effective friction radius R of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="gearbox.C1.frictionCoefficient" valueReference="156" description="Shift element C1: kinetic (slipping) friction coefficient mu of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.12"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="gearbox.C1.staticFrictionRatio" valueReference="157" description="Shift element C1: static over kinetic friction coefficient; a locked element holds up to this times the kinetic capacity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="gearbox.C1.dragCoefficient" valueReference="158" description="Shift element C1: viscous drag torque per slip speed of the open wet element" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="gearbox.C2.valve.current[1]" valueReference="159" description="Shift element C2: solenoid current breakpoint 1 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="gearbox.C2.valve.current[2]" valueReference="160" description="Shift element C2: solenoid current breakpoint 2 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="gearbox.C2.valve.current[3]" valueReference="161" description="Shift element C2: solenoid current breakpoint 3 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.325"/>
+    </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="gearbox.C2.valve.current[4]" valueReference="162" description="Shift element C2: solenoid current breakpoint 4 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.55"/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="gearbox.C2.valve.current[5]" valueReference="163" description="Shift element C2: solenoid current breakpoint 5 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.775"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="gearbox.C2.valve.current[6]" valueReference="164" description="Shift element C2: solenoid current breakpoint 6 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="gearbox.C2.valve.pressure[1]" valueReference="165" description="Shift element C2: applied (valve output) pressure at breakpoint 1 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="gearbox.C2.valve.pressure[2]" valueReference="166" description="Shift element C2: applied (valve output) pressure at breakpoint 2 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="gearbox.C2.valve.pressure[3]" valueReference="167" description="Shift element C2: applied (valve output) pressure at breakpoint 3 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="437500.0"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="gearbox.C2.valve.pressure[4]" valueReference="168" description="Shift element C2: applied (valve output) pressure at breakpoint 4 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="875000.0"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="gearbox.C2.valve.pressure[5]" valueReference="169" description="Shift element C2: applied (valve output) pressure at breakpoint 5 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1312500.0"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="gearbox.C2.valve.pressure[6]" valueReference="170" description="Shift element C2: applied (valve output) pressure at breakpoint 6 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1750000.0"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="gearbox.C2.valve.timeConstant" valueReference="171" description="Shift element C2: first-order time constant of the valve pressure response (0: instantaneous)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="gearbox.C2.flowConductance" valueReference="172" description="Shift element C2: laminar conductance of valve and feed line, flow = conductance * (applied - chamber pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="1e-14" max="1e-06" start="2.5e-10"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="gearbox.C2.clearanceVolume" valueReference="173" description="Shift element C2: oil volume of lines and gaps that must fill before the piston moves" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" min="0.0" max="0.001" start="5e-06"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="gearbox.C2.pistonArea" valueReference="174" description="Shift element C2: effective hydraulic area of the piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-05" max="0.1" start="0.00593"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="gearbox.C2.actionPointStroke" valueReference="175" description="Shift element C2: piston stroke at which the plates touch (action or kiss point)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.05" start="0.0015"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="gearbox.C2.maxStroke" valueReference="176" description="Shift element C2: piston stroke at the mechanical end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-05" max="0.05" start="0.003"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="gearbox.C2.returnSpringPreload" valueReference="177" description="Shift element C2: return spring force at zero stroke" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="500.0"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="gearbox.C2.returnSpringRate" valueReference="178" description="Shift element C2: return spring rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="1000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="gearbox.C2.plateStiffness" valueReference="179" description="Shift element C2: pseudo-stiffness of the plate pack beyond the action point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000.0" max="1000000000000.0" start="20000000.0"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="gearbox.C2.pistonDamping" valueReference="180" description="Shift element C2: viscous damping of the piston (force = damping * stroke rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="gearbox.C2.pistonFriction" valueReference="181" description="Shift element C2: Coulomb friction force of the piston seals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="gearbox.C2.frictionSurfaces" valueReference="182" description="Shift element C2: number of friction surfaces n in T_c = n p_eff A R mu" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="12"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="gearbox.C2.effectiveRadius" valueReference="183" description="Shift element C2: effective friction radius R of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="1.0" start="0.095"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="gearbox.C2.frictionCoefficient" valueReference="184" description="Shift element C2: kinetic (slipping) friction coefficient mu of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.12"/>
+    </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="gearbox.C2.staticFrictionRatio" valueReference="185" description="Shift element C2: static over kinetic friction coefficient; a locked element holds up to this times the kinetic capacity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="gearbox.C2.dragCoefficient" valueReference="186" description="Shift element C2: viscous drag torque per slip speed of the open wet element" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="gearbox.C3.valve.current[1]" valueReference="187" description="Shift element C3: solenoid current breakpoint 1 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="gearbox.C3.valve.current[2]" valueReference="188" description="Shift element C3: solenoid current breakpoint 2 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="gearbox.C3.valve.current[3]" valueReference="189" description="Shift element C3: solenoid current breakpoint 3 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.325"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="gearbox.C3.valve.current[4]" valueReference="190" description="Shift element C3: solenoid current breakpoint 4 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.55"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="gearbox.C3.valve.current[5]" valueReference="191" description="Shift element C3: solenoid current breakpoint 5 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.775"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="gearbox.C3.valve.current[6]" valueReference="192" description="Shift element C3: solenoid current breakpoint 6 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 193 -->
+    <ScalarVariable name="gearbox.C3.valve.pressure[1]" valueReference="193" description="Shift element C3: applied (valve output) pressure at breakpoint 1 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 194 -->
+    <ScalarVariable name="gearbox.C3.valve.pressure[2]" valueReference="194" description="Shift element C3: applied (valve output) pressure at breakpoint 2 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 195 -->
+    <ScalarVariable name="gearbox.C3.valve.pressure[3]" valueReference="195" description="Shift element C3: applied (valve output) pressure at breakpoint 3 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="437500.0"/>
+    </ScalarVariable>
+    <!-- 196 -->
+    <ScalarVariable name="gearbox.C3.valve.pressure[4]" valueReference="196" description="Shift element C3: applied (valve output) pressure at breakpoint 4 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="875000.0"/>
+    </ScalarVariable>
+    <!-- 197 -->
+    <ScalarVariable name="gearbox.C3.valve.pressure[5]" valueReference="197" description="Shift element C3: applied (valve output) pressure at breakpoint 5 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1312500.0"/>
+    </ScalarVariable>
+    <!-- 198 -->
+    <ScalarVariable name="gearbox.C3.valve.pressure[6]" valueReference="198" description="Shift element C3: applied (valve output) pressure at breakpoint 6 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1750000.0"/>
+    </ScalarVariable>
+    <!-- 199 -->
+    <ScalarVariable name="gearbox.C3.valve.timeConstant" valueReference="199" description="Shift element C3: first-order time constant of the valve pressure response (0: instantaneous)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 200 -->
+    <ScalarVariable name="gearbox.C3.flowConductance" valueReference="200" description="Shift element C3: laminar conductance of valve and feed line, flow = conductance * (applied - chamber pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="1e-14" max="1e-06" start="2.5e-10"/>
+    </ScalarVariable>
+    <!-- 201 -->
+    <ScalarVariable name="gearbox.C3.clearanceVolume" valueReference="201" description="Shift element C3: oil volume of lines and gaps that must fill before the piston moves" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" min="0.0" max="0.001" start="5e-06"/>
+    </ScalarVariable>
+    <!-- 202 -->
+    <ScalarVariable name="gearbox.C3.pistonArea" valueReference="202" description="Shift element C3: effective hydraulic area of the piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-05" max="0.1" start="0.00593"/>
+    </ScalarVariable>
+    <!-- 203 -->
+    <ScalarVariable name="gearbox.C3.actionPointStroke" valueReference="203" description="Shift element C3: piston stroke at which the plates touch (action or kiss point)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.05" start="0.0015"/>
+    </ScalarVariable>
+    <!-- 204 -->
+    <ScalarVariable name="gearbox.C3.maxStroke" valueReference="204" description="Shift element C3: piston stroke at the mechanical end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-05" max="0.05" start="0.003"/>
+    </ScalarVariable>
+    <!-- 205 -->
+    <ScalarVariable name="gearbox.C3.returnSpringPreload" valueReference="205" description="Shift element C3: return spring force at zero stroke" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="500.0"/>
+    </ScalarVariable>
+    <!-- 206 -->
+    <ScalarVariable name="gearbox.C3.returnSpringRate" valueReference="206" description="Shift element C3: return spring rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="1000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 207 -->
+    <ScalarVariable name="gearbox.C3.plateStiffness" valueReference="207" description="Shift element C3: pseudo-stiffness of the plate pack beyond the action point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000.0" max="1000000000000.0" start="20000000.0"/>
+    </ScalarVariable>
+    <!-- 208 -->
+    <ScalarVariable name="gearbox.C3.pistonDamping" valueReference="208" description="Shift element C3: viscous damping of the piston (force = damping * stroke rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- 209 -->
+    <ScalarVariable name="gearbox.C3.pistonFriction" valueReference="209" description="Shift element C3: Coulomb friction force of the piston seals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- 210 -->
+    <ScalarVariable name="gearbox.C3.frictionSurfaces" valueReference="210" description="Shift element C3: number of friction surfaces n in T_c = n p_eff A R mu" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="12"/>
+    </ScalarVariable>
+    <!-- 211 -->
+    <ScalarVariable name="gearbox.C3.effectiveRadius" valueReference="211" description="Shift element C3: effective friction radius R of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="1.0" start="0.095"/>
+    </ScalarVariable>
+    <!-- 212 -->
+    <ScalarVariable name="gearbox.C3.frictionCoefficient" valueReference="212" description="Shift element C3: kinetic (slipping) friction coefficient mu of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.12"/>
+    </ScalarVariable>
+    <!-- 213 -->
+    <ScalarVariable name="gearbox.C3.staticFrictionRatio" valueReference="213" description="Shift element C3: static over kinetic friction coefficient; a locked element holds up to this times the kinetic capacity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 214 -->
+    <ScalarVariable name="gearbox.C3.dragCoefficient" valueReference="214" description="Shift element C3: viscous drag torque per slip speed of the open wet element" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 215 -->
+    <ScalarVariable name="gearbox.B1.valve.current[1]" valueReference="215" description="Shift element B1: solenoid current breakpoint 1 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 216 -->
+    <ScalarVariable name="gearbox.B1.valve.current[2]" valueReference="216" description="Shift element B1: solenoid current breakpoint 2 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 217 -->
+    <ScalarVariable name="gearbox.B1.valve.current[3]" valueReference="217" description="Shift element B1: solenoid current breakpoint 3 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.325"/>
+    </ScalarVariable>
+    <!-- 218 -->
+    <ScalarVariable name="gearbox.B1.valve.current[4]" valueReference="218" description="Shift element B1: solenoid current breakpoint 4 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.55"/>
+    </ScalarVariable>
+    <!-- 219 -->
+    <ScalarVariable name="gearbox.B1.valve.current[5]" valueReference="219" description="Shift element B1: solenoid current breakpoint 5 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.775"/>
+    </ScalarVariable>
+    <!-- 220 -->
+    <ScalarVariable name="gearbox.B1.valve.current[6]" valueReference="220" description="Shift element B1: solenoid current breakpoint 6 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 221 -->
+    <ScalarVariable name="gearbox.B1.valve.pressure[1]" valueReference="221" description="Shift element B1: applied (valve output) pressure at breakpoint 1 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 222 -->
+    <ScalarVariable name="gearbox.B1.valve.pressure[2]" valueReference="222" description="Shift element B1: applied (valve output) pressure at breakpoint 2 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 223 -->
+    <ScalarVariable name="gearbox.B1.valve.pressure[3]" valueReference="223" description="Shift element B1: applied (valve output) pressure at breakpoint 3 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="437500.0"/>
+    </ScalarVariable>
+    <!-- 224 -->
+    <ScalarVariable name="gearbox.B1.valve.pressure[4]" valueReference="224" description="Shift element B1: applied (valve output) pressure at breakpoint 4 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="875000.0"/>
+    </ScalarVariable>
+    <!-- 225 -->
+    <ScalarVariable name="gearbox.B1.valve.pressure[5]" valueReference="225" description="Shift element B1: applied (valve output) pressure at breakpoint 5 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1312500.0"/>
+    </ScalarVariable>
+    <!-- 226 -->
+    <ScalarVariable name="gearbox.B1.valve.pressure[6]" valueReference="226" description="Shift element B1: applied (valve output) pressure at breakpoint 6 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1750000.0"/>
+    </ScalarVariable>
+    <!-- 227 -->
+    <ScalarVariable name="gearbox.B1.valve.timeConstant" valueReference="227" description="Shift element B1: first-order time constant of the valve pressure response (0: instantaneous)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 228 -->
+    <ScalarVariable name="gearbox.B1.flowConductance" valueReference="228" description="Shift element B1: laminar conductance of valve and feed line, flow = conductance * (applied - chamber pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="1e-14" max="1e-06" start="2.5e-10"/>
+    </ScalarVariable>
+    <!-- 229 -->
+    <ScalarVariable name="gearbox.B1.clearanceVolume" valueReference="229" description="Shift element B1: oil volume of lines and gaps that must fill before the piston moves" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" min="0.0" max="0.001" start="5e-06"/>
+    </ScalarVariable>
+    <!-- 230 -->
+    <ScalarVariable name="gearbox.B1.pistonArea" valueReference="230" description="Shift element B1: effective hydraulic area of the piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-05" max="0.1" start="0.00593"/>
+    </ScalarVariable>
+    <!-- 231 -->
+    <ScalarVariable name="gearbox.B1.actionPointStroke" valueReference="231" description="Shift element B1: piston stroke at which the plates touch (action or kiss point)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.05" start="0.0015"/>
+    </ScalarVariable>
+    <!-- 232 -->
+    <ScalarVariable name="gearbox.B1.maxStroke" valueReference="232" description="Shift element B1: piston stroke at the mechanical end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-05" max="0.05" start="0.003"/>
+    </ScalarVariable>
+    <!-- 233 -->
+    <ScalarVariable name="gearbox.B1.returnSpringPreload" valueReference="233" description="Shift element B1: return spring force at zero stroke" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="500.0"/>
+    </ScalarVariable>
+    <!-- 234 -->
+    <ScalarVariable name="gearbox.B1.returnSpringRate" valueReference="234" description="Shift element B1: return spring rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="1000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 235 -->
+    <ScalarVariable name="gearbox.B1.plateStiffness" valueReference="235" description="Shift element B1: pseudo-stiffness of the plate pack beyond the action point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000.0" max="1000000000000.0" start="20000000.0"/>
+    </ScalarVariable>
+    <!-- 236 -->
+    <ScalarVariable name="gearbox.B1.pistonDamping" valueReference="236" description="Shift element B1: viscous damping of the piston (force = damping * stroke rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- 237 -->
+    <ScalarVariable name="gearbox.B1.pistonFriction" valueReference="237" description="Shift element B1: Coulomb friction force of the piston seals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- 238 -->
+    <ScalarVariable name="gearbox.B1.frictionSurfaces" valueReference="238" description="Shift element B1: number of friction surfaces n in T_c = n p_eff A R mu" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="6"/>
+    </ScalarVariable>
+    <!-- 239 -->
+    <ScalarVariable name="gearbox.B1.effectiveRadius" valueReference="239" description="Shift element B1: effective friction radius R of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="1.0" start="0.085"/>
+    </ScalarVariable>
+    <!-- 240 -->
+    <ScalarVariable name="gearbox.B1.frictionCoefficient" valueReference="240" description="Shift element B1: kinetic (slipping) friction coefficient mu of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.12"/>
+    </ScalarVariable>
+    <!-- 241 -->
+    <ScalarVariable name="gearbox.B1.staticFrictionRatio" valueReference="241" description="Shift element B1: static over kinetic friction coefficient; a locked element holds up to this times the kinetic capacity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 242 -->
+    <ScalarVariable name="gearbox.B1.dragCoefficient" valueReference="242" description="Shift element B1: viscous drag torque per slip speed of the open wet element" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 243 -->
+    <ScalarVariable name="gearbox.B2.valve.current[1]" valueReference="243" description="Shift element B2: solenoid current breakpoint 1 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 244 -->
+    <ScalarVariable name="gearbox.B2.valve.current[2]" valueReference="244" description="Shift element B2: solenoid current breakpoint 2 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 245 -->
+    <ScalarVariable name="gearbox.B2.valve.current[3]" valueReference="245" description="Shift element B2: solenoid current breakpoint 3 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.325"/>
+    </ScalarVariable>
+    <!-- 246 -->
+    <ScalarVariable name="gearbox.B2.valve.current[4]" valueReference="246" description="Shift element B2: solenoid current breakpoint 4 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.55"/>
+    </ScalarVariable>
+    <!-- 247 -->
+    <ScalarVariable name="gearbox.B2.valve.current[5]" valueReference="247" description="Shift element B2: solenoid current breakpoint 5 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.775"/>
+    </ScalarVariable>
+    <!-- 248 -->
+    <ScalarVariable name="gearbox.B2.valve.current[6]" valueReference="248" description="Shift element B2: solenoid current breakpoint 6 of the current-to-pressure table (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 249 -->
+    <ScalarVariable name="gearbox.B2.valve.pressure[1]" valueReference="249" description="Shift element B2: applied (valve output) pressure at breakpoint 1 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 250 -->
+    <ScalarVariable name="gearbox.B2.valve.pressure[2]" valueReference="250" description="Shift element B2: applied (valve output) pressure at breakpoint 2 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 251 -->
+    <ScalarVariable name="gearbox.B2.valve.pressure[3]" valueReference="251" description="Shift element B2: applied (valve output) pressure at breakpoint 3 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="437500.0"/>
+    </ScalarVariable>
+    <!-- 252 -->
+    <ScalarVariable name="gearbox.B2.valve.pressure[4]" valueReference="252" description="Shift element B2: applied (valve output) pressure at breakpoint 4 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="875000.0"/>
+    </ScalarVariable>
+    <!-- 253 -->
+    <ScalarVariable name="gearbox.B2.valve.pressure[5]" valueReference="253" description="Shift element B2: applied (valve output) pressure at breakpoint 5 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1312500.0"/>
+    </ScalarVariable>
+    <!-- 254 -->
+    <ScalarVariable name="gearbox.B2.valve.pressure[6]" valueReference="254" description="Shift element B2: applied (valve output) pressure at breakpoint 6 of the current-to-pressure table" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" max="5000000.0" start="1750000.0"/>
+    </ScalarVariable>
+    <!-- 255 -->
+    <ScalarVariable name="gearbox.B2.valve.timeConstant" valueReference="255" description="Shift element B2: first-order time constant of the valve pressure response (0: instantaneous)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 256 -->
+    <ScalarVariable name="gearbox.B2.flowConductance" valueReference="256" description="Shift element B2: laminar conductance of valve and feed line, flow = conductance * (applied - chamber pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="1e-14" max="1e-06" start="2.5e-10"/>
+    </ScalarVariable>
+    <!-- 257 -->
+    <ScalarVariable name="gearbox.B2.clearanceVolume" valueReference="257" description="Shift element B2: oil volume of lines and gaps that must fill before the piston moves" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" min="0.0" max="0.001" start="5e-06"/>
+    </ScalarVariable>
+    <!-- 258 -->
+    <ScalarVariable name="gearbox.B2.pistonArea" valueReference="258" description="Shift element B2: effective hydraulic area of the piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="1e-05" max="0.1" start="0.00593"/>
+    </ScalarVariable>
+    <!-- 259 -->
+    <ScalarVariable name="gearbox.B2.actionPointStroke" valueReference="259" description="Shift element B2: piston stroke at which the plates touch (action or kiss point)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.05" start="0.0015"/>
+    </ScalarVariable>
+    <!-- 260 -->
+    <ScalarVariable name="gearbox.B2.maxStroke" valueReference="260" description="Shift element B2: piston stroke at the mechanical end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-05" max="0.05" start="0.003"/>
+    </ScalarVariable>
+    <!-- 261 -->
+    <ScalarVariable name="gearbox.B2.returnSpringPreload" valueReference="261" description="Shift element B2: return spring force at zero stroke" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="500.0"/>
+    </ScalarVariable>
+    <!-- 262 -->
+    <ScalarVariable name="gearbox.B2.returnSpringRate" valueReference="262" description="Shift element B2: return spring rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="1000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <!-- 263 -->
+    <ScalarVariable name="gearbox.B2.plateStiffness" valueReference="263" description="Shift element B2: pseudo-stiffness of the plate pack beyond the action point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000.0" max="1000000000000.0" start="20000000.0"/>
+    </ScalarVariable>
+    <!-- 264 -->
+    <ScalarVariable name="gearbox.B2.pistonDamping" valueReference="264" description="Shift element B2: viscous damping of the piston (force = damping * stroke rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- 265 -->
+    <ScalarVariable name="gearbox.B2.pistonFriction" valueReference="265" description="Shift element B2: Coulomb friction force of the piston seals" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" max="100000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- 266 -->
+    <ScalarVariable name="gearbox.B2.frictionSurfaces" valueReference="266" description="Shift element B2: number of friction surfaces n in T_c = n p_eff A R mu" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="14"/>
+    </ScalarVariable>
+    <!-- 267 -->
+    <ScalarVariable name="gearbox.B2.effectiveRadius" valueReference="267" description="Shift element B2: effective friction radius R of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="1.0" start="0.13"/>
+    </ScalarVariable>
+    <!-- 268 -->
+    <ScalarVariable name="gearbox.B2.frictionCoefficient" valueReference="268" description="Shift element B2: kinetic (slipping) friction coefficient mu of the plates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.12"/>
+    </ScalarVariable>
+    <!-- 269 -->
+    <ScalarVariable name="gearbox.B2.staticFrictionRatio" valueReference="269" description="Shift element B2: static over kinetic friction coefficient; a locked element holds up to this times the kinetic capacity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 270 -->
+    <ScalarVariable name="gearbox.B2.dragCoefficient" valueReference="270" description="Shift element B2: viscous drag torque per slip speed of the open wet element" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 271 -->
+    <ScalarVariable name="gearbox.shift.holdCurrent" valueReference="271" description="Current of an engaged element outside shifts (full pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 272 -->
+    <ScalarVariable name="gearbox.shift.fillPulseCurrent" valueReference="272" description="Fill phase: current of the pulse that fills the oncoming element" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 273 -->
+    <ScalarVariable name="gearbox.shift.fillPulseTime" valueReference="273" description="Fill phase: length of the fill pulse" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.035"/>
+    </ScalarVariable>
+    <!-- 274 -->
+    <ScalarVariable name="gearbox.shift.fillHoldCurrent" valueReference="274" description="Fill phase: current held after the pulse, just above the kiss point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="0.17"/>
+    </ScalarVariable>
+    <!-- 275 -->
+    <ScalarVariable name="gearbox.shift.fillHoldTime" valueReference="275" description="Fill phase: time the fill-hold current is held" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="2.0" start="0.08"/>
+    </ScalarVariable>
+    <!-- 276 -->
+    <ScalarVariable name="gearbox.shift.torquePhaseTime" valueReference="276" description="Torque phase: time over which the oncoming element takes over the load and the off-going one is released" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="5.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 277 -->
+    <ScalarVariable name="gearbox.shift.torqueMargin" valueReference="277" description="Torque phase: oncoming capacity at its end, as a fraction above the torque it must carry in the new gear" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="5.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 278 -->
+    <ScalarVariable name="gearbox.shift.inertiaPhaseMargin" valueReference="278" description="Inertia phase: oncoming capacity, as a fraction above the torque it must carry, that moves the input to the new synchronous speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="10.0" start="0.6"/>
+    </ScalarVariable>
+    <!-- 279 -->
+    <ScalarVariable name="gearbox.shift.inertiaPhaseTimeout" valueReference="279" description="Inertia phase: longest time before the control ends the phase anyway" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="10.0" start="1.5"/>
+    </ScalarVariable>
+    <!-- 280 -->
+    <ScalarVariable name="gearbox.shift.endTime" valueReference="280" description="End phase: ramp of the oncoming element to the hold current" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="5.0" start="0.15"/>
+    </ScalarVariable>
+    <!-- 281 -->
+    <ScalarVariable name="gearbox.shift.torqueReductionFraction" valueReference="281" description="Inertia phase of upshifts: engine torque reduction asked, as a fraction of the input torque at shift start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.4"/>
+    </ScalarVariable>
+    <!-- 282 -->
+    <ScalarVariable name="gearbox.shift.minReferenceTorque" valueReference="282" description="Smallest input torque the pressure control assumes (light-load shifts)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="10000.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- 283 -->
+    <ScalarVariable name="gearbox.shift.downshiftSlipFraction" valueReference="283" description="Power-on downshifts: off-going capacity, as a fraction of its torque, that lets the engine raise the input speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.7"/>
+    </ScalarVariable>
+    <!-- 284 -->
+    <ScalarVariable name="gearbox.shift.powerOnThreshold" valueReference="284" description="Input torque above which a downshift is treated as power-on" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="10000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- 285 -->
+    <ScalarVariable name="gearbox.shift.syncSpeedTolerance" valueReference="285" description="Slip speed of the oncoming element below which it counts as synchronized" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.001" max="100.0" start="3.0"/>
+    </ScalarVariable>
+    <!-- 286 -->
+    <ScalarVariable name="gearbox.shift.jerkFilterTimeConstant" valueReference="286" description="Time constant of the output-torque filter used for the shift jerk" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="1.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 287 -->
+    <ScalarVariable name="gearbox.shift.tieUpCapacityRatio" valueReference="287" description="An element counts as engaged for tie-up detection when locked or slipping with more than this fraction of its full capacity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- 288 -->
+    <ScalarVariable name="maxInternalStep" valueReference="288" description="Largest internal integration step; communication steps are split into sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-07" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <!-- 289 -->
+    <ScalarVariable name="vehicleSpeed" valueReference="289" description="Vehicle speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="vehicleAcceleration" valueReference="290" description="Vehicle acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 291 -->
+    <ScalarVariable name="distance" valueReference="291" description="Distance travelled since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 292 -->
+    <ScalarVariable name="wheelSpeed" valueReference="292" description="Wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 293 -->
+    <ScalarVariable name="iceSpeed" valueReference="293" description="Engine (crankshaft) speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 294 -->
+    <ScalarVariable name="mgSpeed" valueReference="294" description="Motor-generator speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 295 -->
+    <ScalarVariable name="gearboxInputSpeed" valueReference="295" description="Gearbox input shaft speed (carrier of the input planetary set)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 296 -->
+    <ScalarVariable name="gearboxOutputSpeed" valueReference="296" description="Gearbox output shaft speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 297 -->
+    <ScalarVariable name="gear" valueReference="297" description="Engaged gear (as the Gearbox FMU)" causality="output" variability="discrete" initial="calculated">
+      <Integer />
+    </ScalarVariable>
+    <!-- 298 -->
+    <ScalarVariable name="shiftActive" valueReference="298" description="True while the built-in pressure control runs a shift" causality="output" variability="discrete" initial="calculated">
+      <Boolean />
+    </ScalarVariable>
+    <!-- 299 -->
+    <ScalarVariable name="shiftPhase" valueReference="299" description="Phase of the running shift: 0 none, 1 fill, 2 torque, 3 inertia, 4 end" causality="output" variability="discrete" initial="calculated">
+      <Integer />
+    </ScalarVariable>
+    <!-- 300 -->
+    <ScalarVariable name="torqueReductionRequest" valueReference="300" description="Engine torque reduction asked by the gearbox during the inertia phase of an upshift" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 301 -->
+    <ScalarVariable name="tieUp" valueReference="301" description="True while engaged gearbox elements cannot turn together" causality="output" variability="discrete" initial="calculated">
+      <Boolean />
+    </ScalarVariable>
+    <!-- 302 -->
+    <ScalarVariable name="k0Locked" valueReference="302" description="True while the K0 clutch is locked (the input planetary set turns as one block)" causality="output" variability="discrete" initial="calculated">
+      <Boolean />
+    </ScalarVariable>
+    <!-- 303 -->
+    <ScalarVariable name="k0Capacity" valueReference="303" description="Kinetic torque capacity of K0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 304 -->
+    <ScalarVariable name="iceRunning" valueReference="304" description="True while the engine runs (fired and not stalled)" causality="output" variability="discrete" initial="calculated">
+      <Boolean />
+    </ScalarVariable>
+    <!-- 305 -->
+    <ScalarVariable name="iceTorque" valueReference="305" description="Net engine torque at the crankshaft (negative: friction and pumping when off or in fuel cut)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 306 -->
+    <ScalarVariable name="iceTorqueMax" valueReference="306" description="Largest net torque the engine can give now (0 when not running)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 307 -->
+    <ScalarVariable name="mgTorque" valueReference="307" description="Motor-generator torque on its shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 308 -->
+    <ScalarVariable name="mgTorqueMax" valueReference="308" description="Largest MG torque available now (machine and battery limits)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 309 -->
+    <ScalarVariable name="mgTorqueMin" valueReference="309" description="Smallest (most negative) MG torque available now (machine and battery limits)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 310 -->
+    <ScalarVariable name="mgTorqueLimited" valueReference="310" description="True while the MG torque request is cut to its limits" causality="output" variability="discrete" initial="calculated">
+      <Boolean />
+    </ScalarVariable>
+    <!-- 311 -->
+    <ScalarVariable name="mgElectricPower" valueReference="311" description="Electrical power the MG draws (negative when generating)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 312 -->
+    <ScalarVariable name="soc" valueReference="312" description="Battery state of charge" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 313 -->
+    <ScalarVariable name="batteryVoltage" valueReference="313" description="Battery terminal voltage" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- 314 -->
+    <ScalarVariable name="batteryCurrent" valueReference="314" description="Battery current, positive discharging" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- 315 -->
+    <ScalarVariable name="batteryPower" valueReference="315" description="Battery terminal power, positive discharging" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 316 -->
+    <ScalarVariable name="fuelMassFlow" valueReference="316" description="Fuel mass flow" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s" displayUnit="g/s"/>
+    </ScalarVariable>
+    <!-- 317 -->
+    <ScalarVariable name="fuelMass" valueReference="317" description="Fuel used since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" displayUnit="g"/>
+    </ScalarVariable>
+    <!-- 318 -->
+    <ScalarVariable name="iceStarts" valueReference="318" description="Number of engine starts since the start time" causality="output" variability="discrete" initial="calculated">
+      <Integer />
+    </ScalarVariable>
+    <!-- 319 -->
+    <ScalarVariable name="brakeTorque" valueReference="319" description="Friction-brake torque applied (after its limit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 320 -->
+    <ScalarVariable name="energy.fuel" valueReference="320" description="Fuel energy (lower heating value) used since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 321 -->
+    <ScalarVariable name="energy.battery" valueReference="321" description="Chemical energy taken from the battery since the start (open-circuit voltage times current)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 322 -->
+    <ScalarVariable name="energy.road" valueReference="322" description="Work against the road since the start: rolling resistance, aerodynamic drag and climbing" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 323 -->
+    <ScalarVariable name="energy.brake" valueReference="323" description="Work of the friction brakes since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 324 -->
+    <ScalarVariable name="energy.iceLoss" valueReference="324" description="Engine losses since the start: fuel energy not turned into indicated work" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 325 -->
+    <ScalarVariable name="energy.iceFriction" valueReference="325" description="Engine friction and pumping work since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 326 -->
+    <ScalarVariable name="energy.mgLoss" valueReference="326" description="Motor-generator losses (copper, iron, friction) since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 327 -->
+    <ScalarVariable name="energy.batteryLoss" valueReference="327" description="Battery resistive losses since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 328 -->
+    <ScalarVariable name="energy.auxiliary" valueReference="328" description="Energy of the auxiliary load since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 329 -->
+    <ScalarVariable name="energy.clutchLoss" valueReference="329" description="Friction work of K0 and the gearbox elements since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 330 -->
+    <ScalarVariable name="energy.gearLoss" valueReference="330" description="Mesh losses of the planetary sets and the final drive, and drag of open wet clutches, since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 331 -->
+    <ScalarVariable name="energy.dmfLoss" valueReference="331" description="Damping losses of the dual mass flywheel since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 332 -->
+    <ScalarVariable name="energy.stored" valueReference="332" description="Kinetic energy of all rotating parts and the vehicle plus the DMF spring energy now" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 333 -->
+    <ScalarVariable name="energy.balanceError" valueReference="333" description="fuel + battery - road - brake - all losses - change of stored energy, since the start (should be about zero)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="289" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="290" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="293" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="294" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="295" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="296" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="297" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="302" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="303" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="306" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="307" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="308" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="309" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="310" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="311" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="312" dependencies="89"/>
+      <Unknown index="313" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="314" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="315" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="316" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="333" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+
+</fmiModelDescription>

@@ -1,0 +1,319 @@
+//! The automatic transmission as a unit: gear train, five wet shift elements with their
+//! hydraulics, the built-in pressure control, shift-quality monitor and tie-up detection. It
+//! lives inside a rotational network owned by a model (the Gearbox FMU puts port compliances
+//! around it, the HybridVehicle its whole drivetrain) and is advanced in two halves around the
+//! network step: [`Transmission::before_network_step`] runs the control and the hydraulics,
+//! [`Transmission::after_network_step`] reads the network's answer.
+
+use super::lepelletier::{Element, Gear, GearTrain, GearTrainParams};
+use super::shift_control::{CapacityMap, Feedback, ShiftCalibration, ShiftControl};
+use super::shift_monitor::ShiftMonitor;
+use super::wet_clutch::{WetClutch, WetClutchParams};
+use crate::mechanics::{FrictionMode, Network, NetworkState, Node, StepResult};
+use crate::model::{Log, LogCategory};
+use crate::{log_event, log_warning};
+use serde::{Deserialize, Serialize};
+
+/// Everything needed to build a transmission.
+pub struct TransmissionParams {
+    pub gear_train: GearTrainParams,
+    pub elements: [WetClutchParams; 5],
+    pub calibration: ShiftCalibration,
+    pub external_valves: bool,
+    pub jerk_filter: f64,
+    pub tie_up_ratio: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Transmission {
+    pub elements: [WetClutchParams; 5],
+    pub clutches: [WetClutch; 5],
+    maps: [CapacityMap; 5],
+    pub gear_train_params: GearTrainParams,
+    pub train: GearTrain,
+    calibration: ShiftCalibration,
+    pub control: ShiftControl,
+    pub external_valves: bool,
+    jerk_filter: f64,
+    tie_up_ratio: f64,
+    /// Currents applied to the five valves in the last step.
+    pub currents: [f64; 5],
+    /// Mesh-loss torques of the three planetary paths for the next network step.
+    pub loss_torque: [f64; 3],
+    pub monitor: ShiftMonitor,
+    pub tie_up: bool,
+    last_gear: i32,
+}
+
+fn body(n: Node) -> usize {
+    match n {
+        Node::Body(i) => i,
+        _ => unreachable!("gear train members are bodies"),
+    }
+}
+
+impl Transmission {
+    /// Adds the gear train between `input` and `output` of `net`, in `gear` with the
+    /// hydraulics in steady state (for the commanded currents with external valve control).
+    pub fn new(
+        net: &mut Network,
+        input: Node,
+        output: Node,
+        p: TransmissionParams,
+        gear: Gear,
+        commanded: [f64; 5],
+    ) -> Self {
+        let train = GearTrain::build(net, input, output, &p.gear_train);
+        let control = ShiftControl::new(gear, &p.calibration);
+        let maps: [CapacityMap; 5] = std::array::from_fn(|i| {
+            let e = &p.elements[i];
+            CapacityMap::new(p.calibration.hold_current, |current| {
+                WetClutch::steady(e, current).capacity(e)
+            })
+        });
+        let currents = if p.external_valves {
+            commanded
+        } else {
+            control.currents
+        };
+        let clutches = std::array::from_fn(|i| WetClutch::steady(&p.elements[i], currents[i]));
+        Transmission {
+            elements: p.elements,
+            clutches,
+            maps,
+            gear_train_params: p.gear_train,
+            train,
+            calibration: p.calibration,
+            control,
+            external_valves: p.external_valves,
+            jerk_filter: p.jerk_filter,
+            tie_up_ratio: p.tie_up_ratio,
+            currents,
+            loss_torque: [0.0; 3],
+            monitor: ShiftMonitor::new(0.0),
+            tie_up: false,
+            last_gear: 0,
+        }
+    }
+
+    /// Which network friction elements are the shift elements' (for sizing capacity arrays).
+    pub fn friction_index(&self, e: Element) -> usize {
+        self.train.element[e.index()]
+    }
+
+    /// Writes the kinetic and static capacities of the five elements into the network arrays.
+    pub fn capacities(&self, capacity: &mut [f64], static_capacity: &mut [f64]) {
+        for i in 0..5 {
+            let k = self.train.element[i];
+            capacity[k] = self.clutches[i].capacity(&self.elements[i]);
+            static_capacity[k] = self.clutches[i].static_capacity(&self.elements[i]);
+        }
+    }
+
+    /// Elements that hold at the start (for consistent initial speeds).
+    pub fn initially_locked(&self, locked: &mut [bool]) {
+        for i in 0..5 {
+            locked[self.train.element[i]] = self.clutches[i].capacity(&self.elements[i]) > 0.0;
+        }
+    }
+
+    fn feedback(&self, net: &Network, state: &NetworkState) -> ([bool; 5], [f64; 5]) {
+        let mut locked = [false; 5];
+        let mut slip = [0.0; 5];
+        for i in 0..5 {
+            let k = self.train.element[i];
+            locked[i] = state.mode[k] == FrictionMode::Locked;
+            slip[i] = state.slip(net, k);
+        }
+        (locked, slip)
+    }
+
+    /// The driving gear whose elements are all locked, if exactly one is.
+    pub fn locked_gear(&self, net: &Network, state: &NetworkState) -> Option<Gear> {
+        let (locked, _) = self.feedback(net, state);
+        let mask = (0..5).fold(0u8, |m, i| if locked[i] { m | 1 << i } else { m });
+        let mut found = Gear::DRIVING
+            .iter()
+            .filter(|g| g.elements() & mask == g.elements());
+        match (found.next(), found.next()) {
+            (Some(g), None) => Some(*g),
+            _ => None,
+        }
+    }
+
+    /// The gear for the `gear` output: the locked one, during a shift the one being left.
+    pub fn gear_number(&self, net: &Network, state: &NetworkState) -> i32 {
+        self.locked_gear(net, state)
+            .map(Gear::number)
+            .unwrap_or(match self.control.source() {
+                Some(g) => g.number(),
+                None => 0,
+            })
+    }
+
+    /// 0 open, 1 slipping, 2 locked.
+    pub fn element_state(&self, state: &NetworkState, i: usize) -> i32 {
+        match state.mode[self.train.element[i]] {
+            FrictionMode::Locked => 2,
+            FrictionMode::Slipping if self.clutches[i].capacity(&self.elements[i]) > 0.0 => 1,
+            FrictionMode::Slipping => 0,
+        }
+    }
+
+    fn engaged_mask(&self, state: &NetworkState) -> usize {
+        let mut mask = 0;
+        for i in 0..5 {
+            let engaged = match state.mode[self.train.element[i]] {
+                FrictionMode::Locked => true,
+                FrictionMode::Slipping => {
+                    self.clutches[i].capacity(&self.elements[i])
+                        > self.tie_up_ratio * self.maps[i].full_capacity()
+                }
+            };
+            if engaged {
+                mask |= 1 << i;
+            }
+        }
+        mask
+    }
+
+    fn ratio(&self, gear: Gear) -> f64 {
+        self.gear_train_params
+            .closed_form_ratio(gear)
+            .unwrap_or(0.0)
+    }
+
+    /// Call once after the initial network evaluation.
+    pub fn start(&mut self, net: &Network, state: &NetworkState, output_torque: f64) {
+        self.last_gear = self.locked_gear(net, state).map_or(0, Gear::number);
+        self.monitor = ShiftMonitor::new(output_torque);
+    }
+
+    /// Runs the pressure control (or takes the commanded currents) and the hydraulics.
+    /// `drive_torque` is the torque flowing into the gear train at its input (positive when
+    /// driven).
+    #[allow(clippy::too_many_arguments)]
+    pub fn before_network_step(
+        &mut self,
+        net: &Network,
+        state: &NetworkState,
+        demand: Gear,
+        commanded: [f64; 5],
+        drive_torque: f64,
+        t_end: f64,
+        h: f64,
+        log: &mut dyn Log,
+    ) {
+        if self.external_valves {
+            self.currents = commanded;
+        } else {
+            let (locked, slip) = self.feedback(net, state);
+            let fb = Feedback {
+                locked,
+                slip,
+                drive_torque,
+                torque_factors: &self.train.torque_factors,
+                maps: &self.maps,
+            };
+            self.control.step(demand, &fb, &self.calibration, h);
+            self.currents = self.control.currents;
+            if let Some((from, to)) = self.control.started {
+                log_event!(
+                    log,
+                    "t = {t_end:.4} s: shift {} → {} begins",
+                    from.number(),
+                    to.number()
+                );
+                self.monitor.start(self.ratio(from), self.ratio(to));
+            }
+        }
+        for i in 0..5 {
+            self.clutches[i].step(&self.elements[i], self.currents[i], h);
+        }
+    }
+
+    /// Reads the network's answer: mesh losses for the next step, shift quality, element and
+    /// tie-up events. Returns the friction work of the five elements in the step.
+    #[allow(clippy::too_many_arguments)]
+    pub fn after_network_step(
+        &mut self,
+        net: &Network,
+        state: &NetworkState,
+        modes_before: &[FrictionMode],
+        result: &StepResult,
+        demand: Gear,
+        output_torque: f64,
+        t_end: f64,
+        h: f64,
+        log: &mut dyn Log,
+    ) -> f64 {
+        let friction: f64 = self
+            .train
+            .element
+            .iter()
+            .map(|&k| result.friction_work[k])
+            .sum();
+        let mut loss = [0.0; 3];
+        self.train
+            .mesh_loss_torques(&result.constraint_reaction, &state.omega, &mut loss);
+        self.loss_torque = loss;
+        let w_in = state.omega[body(self.train.input)];
+        let w_out = state.omega[body(self.train.output)];
+        self.monitor
+            .sample(h, self.jerk_filter, output_torque, w_in, w_out, friction);
+        if let Some((from, to, duration)) = self.control.finished {
+            self.monitor.finish();
+            let q = self.monitor.last;
+            log_event!(
+                log,
+                "t = {t_end:.4} s: shift {} → {} done in {duration:.3} s, peak jerk {:.0} N·m/s, energy {:.1} J, flare {:.1} rad/s",
+                from.number(),
+                to.number(),
+                q.peak_jerk,
+                q.energy,
+                q.flare
+            );
+        }
+        if log.enabled(LogCategory::Events) {
+            for e in Element::ALL {
+                let k = self.train.element[e.index()];
+                if state.mode[k] != modes_before[k] {
+                    let what = if state.mode[k] == FrictionMode::Locked {
+                        "locks"
+                    } else {
+                        "slips"
+                    };
+                    log_event!(log, "t = {t_end:.4} s: {} {what}", e.name());
+                }
+            }
+        }
+        let lock_wanted = demand == Gear::Lock
+            || self.control.target() == Some(Gear::Lock)
+            || self.control.engaged == Gear::Lock;
+        let mask = self.engaged_mask(state);
+        let tie_up = self.train.immobile[mask] && !lock_wanted;
+        if tie_up != self.tie_up {
+            if tie_up {
+                let names: Vec<&str> = Element::ALL
+                    .iter()
+                    .filter(|e| mask & (1 << e.index()) != 0)
+                    .map(|e| e.name())
+                    .collect();
+                log_warning!(
+                    log,
+                    "t = {t_end:.4} s: tie-up: {} are engaged and cannot turn together; the gear train brakes",
+                    names.join(" + ")
+                );
+            } else {
+                log_event!(log, "t = {t_end:.4} s: tie-up ended");
+            }
+        }
+        self.tie_up = tie_up;
+        let gear = self.locked_gear(net, state).map_or(0, Gear::number);
+        if gear != self.last_gear {
+            log_event!(log, "t = {t_end:.4} s: gear {gear} engaged");
+            self.last_gear = gear;
+        }
+        friction
+    }
+}

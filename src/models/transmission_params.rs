@@ -1,0 +1,75 @@
+//! Reads the parameters of a [`Transmission`](crate::components::transmission::Transmission)
+//! from a model's values. The Gearbox FMU declares them at the top level, the HybridVehicle
+//! under `gearbox.`; one macro serves both and keeps the names checked at compile time.
+
+/// `read_transmission_params!(values, path::to::vars, "prefix.")` →
+/// `Result<TransmissionParams, String>`.
+#[macro_export]
+macro_rules! read_transmission_params {
+    ($values:expr, $($m:ident)::+, $prefix:expr) => {{
+        use $crate::components::lepelletier::GearTrainParams;
+        use $crate::components::shift_control::ShiftCalibration;
+        use $crate::components::transmission::TransmissionParams;
+        let values: &$crate::variables::Values = $values;
+        let prefix: &str = $prefix;
+        (|| -> Result<TransmissionParams, String> {
+            use $($m)::+ as v;
+            let teeth = |x| f64::from(values.integer(x));
+            let gear_train = GearTrainParams {
+                pgs1_sun_teeth: teeth(v::pgs1::SUN_TEETH),
+                pgs1_ring_teeth: teeth(v::pgs1::RING_TEETH),
+                small_sun_teeth: teeth(v::ravigneaux::SMALL_SUN_TEETH),
+                large_sun_teeth: teeth(v::ravigneaux::LARGE_SUN_TEETH),
+                ring_teeth: teeth(v::ravigneaux::RING_TEETH),
+                pgs1_efficiency: values.real(v::pgs1::MESH_EFFICIENCY),
+                ravigneaux_efficiency: values.real(v::ravigneaux::MESH_EFFICIENCY),
+                pgs1_carrier_inertia: values.real(v::PGS1_CARRIER_INERTIA),
+                ravigneaux_carrier_inertia: values.real(v::RAVIGNEAUX_CARRIER_INERTIA),
+                small_sun_inertia: values.real(v::SMALL_SUN_INERTIA),
+                large_sun_inertia: values.real(v::LARGE_SUN_INERTIA),
+                drag: [
+                    values.real(v::c1::DRAG_COEFFICIENT),
+                    values.real(v::c2::DRAG_COEFFICIENT),
+                    values.real(v::c3::DRAG_COEFFICIENT),
+                    values.real(v::b1::DRAG_COEFFICIENT),
+                    values.real(v::b2::DRAG_COEFFICIENT),
+                ],
+            };
+            gear_train.validate(prefix)?;
+            let elements = [
+                $crate::read_wet_clutch_params!(values, $($m)::+::c1, &format!("{prefix}C1."))?,
+                $crate::read_wet_clutch_params!(values, $($m)::+::c2, &format!("{prefix}C2."))?,
+                $crate::read_wet_clutch_params!(values, $($m)::+::c3, &format!("{prefix}C3."))?,
+                $crate::read_wet_clutch_params!(values, $($m)::+::b1, &format!("{prefix}B1."))?,
+                $crate::read_wet_clutch_params!(values, $($m)::+::b2, &format!("{prefix}B2."))?,
+            ];
+            use v::shift as s;
+            let calibration = ShiftCalibration {
+                hold_current: values.real(s::HOLD_CURRENT),
+                fill_pulse_current: values.real(s::FILL_PULSE_CURRENT),
+                fill_pulse_time: values.real(s::FILL_PULSE_TIME),
+                fill_hold_current: values.real(s::FILL_HOLD_CURRENT),
+                fill_hold_time: values.real(s::FILL_HOLD_TIME),
+                torque_phase_time: values.real(s::TORQUE_PHASE_TIME),
+                torque_margin: values.real(s::TORQUE_MARGIN),
+                inertia_phase_margin: values.real(s::INERTIA_PHASE_MARGIN),
+                inertia_phase_timeout: values.real(s::INERTIA_PHASE_TIMEOUT),
+                end_time: values.real(s::END_TIME),
+                torque_reduction_fraction: values.real(s::TORQUE_REDUCTION_FRACTION),
+                min_reference_torque: values.real(s::MIN_REFERENCE_TORQUE),
+                downshift_slip_fraction: values.real(s::DOWNSHIFT_SLIP_FRACTION),
+                power_on_threshold: values.real(s::POWER_ON_THRESHOLD),
+                sync_speed_tolerance: values.real(s::SYNC_SPEED_TOLERANCE),
+            };
+            calibration.validate(prefix)?;
+            Ok(TransmissionParams {
+                gear_train,
+                elements,
+                calibration,
+                external_valves: values.boolean(v::EXTERNAL_VALVE_CONTROL),
+                jerk_filter: values.real(s::JERK_FILTER_TIME_CONSTANT),
+                tie_up_ratio: values.real(s::TIE_UP_CAPACITY_RATIO),
+            })
+        })()
+    }};
+}
