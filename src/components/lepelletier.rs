@@ -7,6 +7,7 @@
 //! mesh-loss torque pairs to a rotational network, between an input and an output node the
 //! caller provides; the Gearbox FMU and the HybridVehicle both use it.
 
+use super::mesh_loss::mesh_loss_torque;
 use crate::mechanics::{operators, Network, Node};
 use serde::{Deserialize, Serialize};
 
@@ -186,9 +187,6 @@ pub struct GearTrain {
     pub immobile: [bool; 32],
 }
 
-/// Below this relative speed the mesh-loss torque fades in (rad/s), so that it never chatters.
-const LOSS_SPEED_SCALE: f64 = 1.0;
-
 impl GearTrain {
     /// Adds the gear train to `net` between `input` (the input shaft, carrying the PGS1 ring)
     /// and `output` (the Ravigneaux ring), both bodies the caller owns.
@@ -350,9 +348,7 @@ impl GearTrain {
             speed(self.large_sun) - speed(self.ravigneaux_carrier),
         ];
         for k in 0..3 {
-            let t_sun = reactions[self.rows[k]];
-            let magnitude = (1.0 - self.efficiency[k]) * t_sun.abs();
-            out[k] = -magnitude * (rel[k] / LOSS_SPEED_SCALE).tanh();
+            out[k] = mesh_loss_torque(self.efficiency[k], reactions[self.rows[k]], rel[k]);
         }
     }
 }

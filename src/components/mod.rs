@@ -1,7 +1,11 @@
 //! Physical components: plain Rust types in SI units, each testable on its own.
 
+pub mod battery;
 pub mod clutch_actuator;
+pub mod ice;
 pub mod lepelletier;
+pub mod mesh_loss;
+pub mod motor_generator;
 pub mod shift_control;
 pub mod shift_monitor;
 pub mod table;

@@ -452,7 +452,9 @@ fn determine_modes(
             state.direction[k] = t.signum();
             continue;
         }
-        // 2. An element slipping at zero slip must accelerate in its slip direction.
+        // 2. An element slipping at zero slip must accelerate in its slip direction (beyond
+        //    round-off of the accelerations).
+        let acc_eps = 1e-9 * (1.0 + ws.a.iter().fold(0.0f64, |m, x| m.max(x.abs())));
         let mut changed = false;
         for k in 0..nf {
             if state.mode[k] != FrictionMode::Slipping || state.slip(net, k).abs() > eps {
@@ -461,7 +463,7 @@ fn determine_modes(
             let e = &net.frictions[k];
             let dw = accel(e.a, &ws.a) - accel(e.b, &ws.a);
             let dir = state.direction[k];
-            if inputs.capacity[k] > 0.0 && dir != 0.0 && dw * dir < -1e-12 * (1.0 + dw.abs()) {
+            if inputs.capacity[k] > 0.0 && dir != 0.0 && dw * dir < -acc_eps {
                 // Friction would reverse the slip it opposes: it cannot slip this way.
                 if inputs.static_capacity[k] > 0.0 {
                     state.mode[k] = FrictionMode::Locked;
@@ -482,6 +484,20 @@ fn determine_modes(
         if !changed {
             return true;
         }
+    }
+    // Not settled: leave the solution consistent with the modes as they stand.
+    solve(net, state, inputs, h, ws, result);
+    if std::env::var("PTFMU_DEBUG").is_ok() {
+        let torques: Vec<f64> = (0..nf)
+            .map(|k| element_torque(net, state, inputs, ws, k))
+            .collect();
+        eprintln!(
+            "unsettled: modes {:?} torques {:?} static {:?} slips {:?}",
+            state.mode,
+            torques,
+            inputs.static_capacity,
+            (0..nf).map(|k| state.slip(net, k)).collect::<Vec<_>>()
+        );
     }
     false
 }

@@ -4,6 +4,7 @@
 
 pub mod clutch;
 pub mod gearbox;
+pub mod hybrid_vehicle;
 
 mod transmission_params;
 mod wet_clutch_params;
@@ -14,4 +15,5 @@ use crate::fmi::registry::Registration;
 pub const REGISTRY: &[Registration] = &[
     Registration::of::<clutch::Clutch>(),
     Registration::of::<gearbox::Gearbox>(),
+    Registration::of::<hybrid_vehicle::HybridVehicle>(),
 ];

@@ -1,0 +1,691 @@
+//! The HybridVehicle FMU: the whole hybrid drivetrain and the vehicle as one plant (spec
+//! sections 1 to 5). Topology, engine side first:
+//!
+//! ```text
+//! ICE + DMF primary ─(DMF spring)─ DMF secondary = ring ┐
+//!                                  MG rotor     = sun  ├ input planetary set (K0 locks ring to sun)
+//!                       gearbox input shaft = carrier ┘
+//! carrier ─ Lepelletier gearbox ─ final drive ─ wheels + vehicle mass (brakes, rolling
+//! resistance, aerodynamic drag, grade)
+//! ```
+//!
+//! Everything mechanical is one rotational network: the engine's friction, K0, the five shift
+//! elements, the friction brakes and the rolling resistance are friction elements that stick
+//! and slip, so the vehicle stands still on its brakes and the engine on its friction without
+//! chattering.
+
+mod params;
+mod variables;
+
+use crate::components::battery::{Battery, BatteryParams};
+use crate::components::ice::{Ice, IceEvent, IceParams};
+use crate::components::lepelletier::Gear;
+use crate::components::mesh_loss::mesh_loss_torque;
+use crate::components::motor_generator::MgParams;
+use crate::components::transmission::Transmission;
+use crate::components::wet_clutch::{WetClutch, WetClutchParams};
+use crate::mechanics::{
+    operators, solver, FrictionMode, Network, NetworkState, Node, StepInputs, StepResult, Workspace,
+};
+use crate::model::{Log, Model};
+use crate::variables::{ModelInfo, Values};
+use crate::{log_event, log_warning, read_transmission_params, read_wet_clutch_params};
+use params::{VehicleParams, GRAVITY};
+use serde::{Deserialize, Serialize};
+use variables as vars;
+
+/// Indices of the bodies in the network.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct Bodies {
+    engine: usize,
+    ring: usize,
+    mg: usize,
+    carrier: usize,
+    gearbox_output: usize,
+    wheel: usize,
+}
+
+/// Indices of the network elements the model drives or reads.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct Elements {
+    ice_friction: usize,
+    k0: usize,
+    brake: usize,
+    rolling: usize,
+    dmf: usize,
+    ice_viscous: usize,
+    input_pgs_row: usize,
+    final_drive_row: usize,
+    input_pgs_loss: usize,
+    final_drive_loss: usize,
+}
+
+/// Energy accounts since the start [J].
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+struct Energies {
+    fuel: f64,
+    battery: f64,
+    road: f64,
+    brake: f64,
+    ice_loss: f64,
+    ice_friction: f64,
+    mg_loss: f64,
+    battery_loss: f64,
+    auxiliary: f64,
+    clutch_loss: f64,
+    gear_loss: f64,
+    dmf_work: f64,
+    initial_stored: f64,
+    initial_dmf_spring: f64,
+}
+
+#[derive(Clone, Serialize, Deserialize)]
+pub struct HybridVehicle {
+    vehicle: VehicleParams,
+    ice_params: IceParams,
+    mg_params: MgParams,
+    battery_params: BatteryParams,
+    k0_params: WetClutchParams,
+    input_pgs_efficiency: f64,
+    z_input: f64,
+    ice: Ice,
+    battery: Battery,
+    k0: WetClutch,
+    transmission: Transmission,
+    net: Network,
+    state: NetworkState,
+    b: Bodies,
+    e: Elements,
+    max_step: f64,
+    torque: Vec<f64>,
+    capacity: Vec<f64>,
+    static_capacity: Vec<f64>,
+    pair_torque: Vec<f64>,
+    mg_torque: f64,
+    mg_range: (f64, f64),
+    mg_limited: bool,
+    mg_electric_power: f64,
+    brake_torque: f64,
+    brake_limited: bool,
+    fuel_mass_flow: f64,
+    fuel_mass: f64,
+    distance: f64,
+    energies: Energies,
+    result: StepResult,
+    #[serde(skip)]
+    ws: Workspace,
+}
+
+fn demanded_gear(values: &Values) -> Gear {
+    if values.boolean(vars::TRANSMISSION_LOCK) {
+        Gear::Lock
+    } else if values.boolean(vars::NEUTRAL) {
+        Gear::Neutral
+    } else {
+        Gear::from_demand(values.integer(vars::GEAR_DEMAND)).unwrap_or(Gear::Neutral)
+    }
+}
+
+fn commanded_currents(values: &Values) -> [f64; 5] {
+    use vars::gearbox as g;
+    [
+        values.real(g::c1::SOLENOID_CURRENT_COMMAND),
+        values.real(g::c2::SOLENOID_CURRENT_COMMAND),
+        values.real(g::c3::SOLENOID_CURRENT_COMMAND),
+        values.real(g::b1::SOLENOID_CURRENT_COMMAND),
+        values.real(g::b2::SOLENOID_CURRENT_COMMAND),
+    ]
+}
+
+fn body(n: Node) -> usize {
+    match n {
+        Node::Body(i) => i,
+        _ => unreachable!("a body"),
+    }
+}
+
+impl HybridVehicle {
+    fn check_inputs(values: &Values) -> Result<(), String> {
+        for (name, v) in [
+            ("iceTorqueRequest", vars::ICE_TORQUE_REQUEST),
+            ("mgTorqueRequest", vars::MG_TORQUE_REQUEST),
+            ("brakeTorqueRequest", vars::BRAKE_TORQUE_REQUEST),
+        ] {
+            let x = values.real(v);
+            if !x.is_finite() {
+                return Err(format!("{name} = {x} is not finite"));
+            }
+        }
+        Ok(())
+    }
+
+    fn vehicle_speed(&self) -> f64 {
+        self.state.omega[self.b.wheel] * self.vehicle.wheel_radius
+    }
+
+    /// Sets the capacities, external torques and pair torques of the coming network step.
+    fn prepare_network_inputs(&mut self, values: &Values) {
+        let v = &self.vehicle;
+        let grade = values.real(vars::ROAD_GRADE);
+        let w = &self.state.omega;
+        // Friction elements.
+        self.transmission
+            .capacities(&mut self.capacity, &mut self.static_capacity);
+        let k0_cap = self.k0.capacity(&self.k0_params);
+        self.capacity[self.e.k0] = k0_cap;
+        self.static_capacity[self.e.k0] = self.k0.static_capacity(&self.k0_params);
+        self.capacity[self.e.ice_friction] = self.ice_params.friction_torque;
+        self.static_capacity[self.e.ice_friction] = self.ice_params.friction_torque;
+        self.capacity[self.e.brake] = self.brake_torque;
+        self.static_capacity[self.e.brake] = self.brake_torque;
+        let rolling = v.mass * GRAVITY * v.rolling_resistance * grade.cos() * v.wheel_radius;
+        self.capacity[self.e.rolling] = rolling;
+        self.static_capacity[self.e.rolling] = rolling;
+        // External torques (speed-dependent ones taken at the start of the step).
+        self.torque.iter_mut().for_each(|t| *t = 0.0);
+        self.torque[self.b.engine] = self
+            .ice
+            .indicated_torque(&self.ice_params, w[self.b.engine]);
+        self.torque[self.b.mg] = self.mg_torque;
+        let speed = w[self.b.wheel] * v.wheel_radius;
+        let aero = 0.5 * v.air_density * v.drag_area * speed * speed.abs();
+        let climbing = v.mass * GRAVITY * grade.sin();
+        self.torque[self.b.wheel] = -(aero + climbing) * v.wheel_radius;
+        // Mesh losses: transmission, input planetary set, final drive (from the last reactions).
+        self.pair_torque[..3].copy_from_slice(&self.transmission.loss_torque);
+        let pgs_reaction = self.reaction(self.e.input_pgs_row);
+        let final_drive_reaction = self.reaction(self.e.final_drive_row);
+        let w = &self.state.omega;
+        self.pair_torque[self.e.input_pgs_loss] = mesh_loss_torque(
+            self.input_pgs_efficiency,
+            pgs_reaction,
+            w[self.b.mg] - w[self.b.carrier],
+        );
+        let v = &self.vehicle;
+        let t_output = final_drive_reaction / v.final_drive_ratio;
+        self.pair_torque[self.e.final_drive_loss] =
+            mesh_loss_torque(v.final_drive_efficiency, t_output, w[self.b.gearbox_output]);
+    }
+
+    /// Reaction of a permanent constraint in the last step (zero before the first).
+    fn reaction(&self, row: usize) -> f64 {
+        self.result
+            .constraint_reaction
+            .get(row)
+            .copied()
+            .unwrap_or(0.0)
+    }
+
+    /// Torque into the gearbox at its input (the carrier), from the last step.
+    fn drive_torque(&self) -> f64 {
+        -(1.0 + self.z_input) * self.reaction(self.e.input_pgs_row)
+    }
+
+    /// Torque the gearbox output shaft passes into the final drive, from the last step.
+    fn output_torque(&self) -> f64 {
+        -self.reaction(self.e.final_drive_row) / self.vehicle.final_drive_ratio
+    }
+
+    fn stored_energy(&self) -> f64 {
+        self.state.kinetic_energy(&self.net) + self.state.spring_energy(&self.net)
+    }
+
+    fn substep(&mut self, values: &Values, t_end: f64, h: f64, log: &mut dyn Log) {
+        let omega0 = self.state.omega.clone();
+        // Engine.
+        let w_eng = omega0[self.b.engine];
+        let event = self.ice.step(
+            &self.ice_params,
+            values.boolean(vars::ICE_ON),
+            values.real(vars::ICE_TORQUE_REQUEST),
+            w_eng,
+            h,
+        );
+        match event {
+            IceEvent::Fired => log_event!(
+                log,
+                "t = {t_end:.4} s: engine fires at {:.0} rpm",
+                w_eng * 9.549
+            ),
+            IceEvent::Stalled => log_warning!(
+                log,
+                "t = {t_end:.4} s: engine stalls at {:.0} rpm",
+                w_eng * 9.549
+            ),
+            IceEvent::SwitchedOff => log_event!(log, "t = {t_end:.4} s: engine switched off"),
+            IceEvent::None => {}
+        }
+        // Motor-generator within its own and the battery's limits.
+        let w_mg = omega0[self.b.mg];
+        let (p_dis, p_chg) = self.battery_params.power_limits(self.battery.soc);
+        let aux = self.battery_params.auxiliary_power;
+        self.mg_range = self
+            .mg_params
+            .torque_range(w_mg, (p_dis - aux).max(0.0), p_chg + aux);
+        let request = values.real(vars::MG_TORQUE_REQUEST);
+        self.mg_torque = request.clamp(self.mg_range.0, self.mg_range.1);
+        let limited = (self.mg_torque - request).abs() > 1e-9 * (1.0 + request.abs());
+        if limited && !self.mg_limited {
+            log_warning!(
+                log,
+                "t = {t_end:.4} s: MG torque request {request:.1} N·m limited to {:.1} N·m (range [{:.1}, {:.1}] from machine and battery limits)",
+                self.mg_torque,
+                self.mg_range.0,
+                self.mg_range.1
+            );
+        }
+        self.mg_limited = limited;
+        // Friction brakes.
+        let brake_request = values.real(vars::BRAKE_TORQUE_REQUEST);
+        self.brake_torque = brake_request.min(self.vehicle.max_brake_torque);
+        let brake_limited = brake_request > self.vehicle.max_brake_torque;
+        if brake_limited && !self.brake_limited {
+            log_warning!(log, "t = {t_end:.4} s: brake torque request {brake_request:.0} N·m limited to brake.maxTorque");
+        }
+        self.brake_limited = brake_limited;
+        // K0 and gearbox hydraulics, gearbox control.
+        self.k0
+            .step(&self.k0_params, values.real(vars::K0_SOLENOID_CURRENT), h);
+        let drive = self.drive_torque();
+        self.transmission.before_network_step(
+            &self.net,
+            &self.state,
+            demanded_gear(values),
+            commanded_currents(values),
+            drive,
+            t_end,
+            h,
+            log,
+        );
+        self.prepare_network_inputs(values);
+        let modes_before = self.state.mode.clone();
+        let inputs = StepInputs {
+            torque: &self.torque,
+            driven_speed: &[],
+            capacity: &self.capacity,
+            static_capacity: &self.static_capacity,
+            pair_torque: &self.pair_torque,
+        };
+        solver::step(
+            &self.net,
+            &mut self.state,
+            &inputs,
+            h,
+            &mut self.ws,
+            &mut self.result,
+        );
+        if self.result.unresolved {
+            log_warning!(
+                log,
+                "t = {t_end:.4} s: the friction state of the drivetrain did not settle in one step"
+            );
+        }
+        if self.state.mode[self.e.k0] != modes_before[self.e.k0] {
+            let what = if self.state.mode[self.e.k0] == FrictionMode::Locked {
+                "locks"
+            } else {
+                "slips"
+            };
+            log_event!(log, "t = {t_end:.4} s: K0 {what}");
+        }
+        let output_torque = self.output_torque();
+        let gearbox_friction = self.transmission.after_network_step(
+            &self.net,
+            &self.state,
+            &modes_before,
+            &self.result,
+            demanded_gear(values),
+            output_torque,
+            t_end,
+            h,
+            log,
+        );
+        self.account(h, gearbox_friction, &omega0);
+    }
+
+    /// Energy accounts and the battery, after a network step from speeds `omega0`.
+    fn account(&mut self, h: f64, gearbox_friction: f64, omega0: &[f64]) {
+        let r = &self.result;
+        let e = &self.e;
+        let en = &mut self.energies;
+        // Engine: the indicated work is what combustion put into the crankshaft.
+        let indicated = r.external_work[self.b.engine];
+        let fuel = if indicated > 0.0 {
+            indicated / self.ice_params.indicated_efficiency
+        } else {
+            0.0
+        };
+        en.fuel += fuel;
+        en.ice_loss += fuel - indicated;
+        self.fuel_mass_flow = fuel / self.ice_params.heating_value / h;
+        self.fuel_mass += fuel / self.ice_params.heating_value;
+        en.ice_friction += r.friction_work[e.ice_friction] + r.coupling_work[e.ice_viscous];
+        // Motor-generator and battery, at the mean speed of the step (exact with the work).
+        let w_mean = 0.5 * (omega0[self.b.mg] + self.state.omega[self.b.mg]);
+        let mechanical = r.external_work[self.b.mg];
+        let loss = self.mg_params.loss(self.mg_torque, w_mean) * h;
+        self.mg_electric_power = (mechanical + loss) / h;
+        en.mg_loss += loss;
+        let aux = self.battery_params.auxiliary_power;
+        let (chemical, resistive) =
+            self.battery
+                .step(&self.battery_params, self.mg_electric_power + aux, h);
+        en.battery += chemical;
+        en.battery_loss += resistive;
+        en.auxiliary += aux * h;
+        // Road, brakes, clutches, gears, DMF.
+        en.road += r.friction_work[e.rolling] - r.external_work[self.b.wheel];
+        en.brake += r.friction_work[e.brake];
+        en.clutch_loss += r.friction_work[e.k0] + gearbox_friction;
+        let drag: f64 = self
+            .net
+            .frictions
+            .iter()
+            .filter_map(|f| f.drag_coupling)
+            .map(|c| r.coupling_work[c])
+            .sum();
+        en.gear_loss += drag - r.pair_work.iter().sum::<f64>();
+        en.dmf_work += r.coupling_work[e.dmf];
+        let v0 = omega0[self.b.wheel] * self.vehicle.wheel_radius;
+        self.distance += 0.5 * (v0 + self.vehicle_speed()) * h;
+    }
+
+    fn dmf_spring_energy(&self) -> f64 {
+        let c = &self.net.couplings[self.e.dmf];
+        0.5 * c.stiffness * self.state.twist[self.e.dmf].powi(2)
+    }
+
+    fn write_outputs(&self, values: &mut Values) {
+        let w = &self.state.omega;
+        let b = &self.b;
+        let v = &self.vehicle;
+        values.set_real(vars::VEHICLE_SPEED, self.vehicle_speed());
+        values.set_real(
+            vars::VEHICLE_ACCELERATION,
+            self.result.acceleration[b.wheel] * v.wheel_radius,
+        );
+        values.set_real(vars::DISTANCE, self.distance);
+        values.set_real(vars::WHEEL_SPEED, w[b.wheel]);
+        values.set_real(vars::ICE_SPEED, w[b.engine]);
+        values.set_real(vars::MG_SPEED, w[b.mg]);
+        values.set_real(vars::GEARBOX_INPUT_SPEED, w[b.carrier]);
+        values.set_real(vars::GEARBOX_OUTPUT_SPEED, w[b.gearbox_output]);
+        let tr = &self.transmission;
+        values.set_integer(vars::GEAR, tr.gear_number(&self.net, &self.state));
+        values.set_boolean(
+            vars::SHIFT_ACTIVE,
+            !tr.external_valves && tr.control.active(),
+        );
+        values.set_integer(vars::SHIFT_PHASE, tr.control.phase() as i32);
+        values.set_real(
+            vars::TORQUE_REDUCTION_REQUEST,
+            tr.control.torque_reduction_request,
+        );
+        values.set_boolean(vars::TIE_UP, tr.tie_up);
+        values.set_boolean(
+            vars::K0_LOCKED,
+            self.state.mode[self.e.k0] == FrictionMode::Locked,
+        );
+        values.set_real(vars::K0_CAPACITY, self.k0.capacity(&self.k0_params));
+        values.set_boolean(vars::ICE_RUNNING, self.ice.running);
+        let w_eng = w[b.engine];
+        let ice_net = self.torque[b.engine]
+            - self.result.friction_torque[self.e.ice_friction]
+            - self.ice_params.viscous_friction * w_eng;
+        values.set_real(vars::ICE_TORQUE, ice_net);
+        values.set_real(
+            vars::ICE_TORQUE_MAX,
+            if self.ice.running {
+                self.ice_params.max_torque(w_eng)
+            } else {
+                0.0
+            },
+        );
+        values.set_real(vars::MG_TORQUE, self.mg_torque);
+        // Limits for the coming step, at the current speed and state of charge.
+        let (p_dis, p_chg) = self.battery_params.power_limits(self.battery.soc);
+        let aux = self.battery_params.auxiliary_power;
+        let (lo, hi) = self
+            .mg_params
+            .torque_range(w[b.mg], (p_dis - aux).max(0.0), p_chg + aux);
+        values.set_real(vars::MG_TORQUE_MAX, hi);
+        values.set_real(vars::MG_TORQUE_MIN, lo);
+        values.set_boolean(vars::MG_TORQUE_LIMITED, self.mg_limited);
+        values.set_real(vars::MG_ELECTRIC_POWER, self.mg_electric_power);
+        values.set_real(vars::SOC, self.battery.soc);
+        values.set_real(vars::BATTERY_VOLTAGE, self.battery.voltage);
+        values.set_real(vars::BATTERY_CURRENT, self.battery.current);
+        values.set_real(
+            vars::BATTERY_POWER,
+            self.battery.voltage * self.battery.current,
+        );
+        values.set_real(vars::FUEL_MASS_FLOW, self.fuel_mass_flow);
+        values.set_real(vars::FUEL_MASS, self.fuel_mass);
+        values.set_integer(vars::ICE_STARTS, self.ice.starts);
+        values.set_real(vars::BRAKE_TORQUE, self.brake_torque);
+        let en = &self.energies;
+        let dmf_loss = en.dmf_work - (self.dmf_spring_energy() - en.initial_dmf_spring);
+        let stored = self.stored_energy();
+        use vars::energy as ev;
+        values.set_real(ev::FUEL, en.fuel);
+        values.set_real(ev::BATTERY, en.battery);
+        values.set_real(ev::ROAD, en.road);
+        values.set_real(ev::BRAKE, en.brake);
+        values.set_real(ev::ICE_LOSS, en.ice_loss);
+        values.set_real(ev::ICE_FRICTION, en.ice_friction);
+        values.set_real(ev::MG_LOSS, en.mg_loss);
+        values.set_real(ev::BATTERY_LOSS, en.battery_loss);
+        values.set_real(ev::AUXILIARY, en.auxiliary);
+        values.set_real(ev::CLUTCH_LOSS, en.clutch_loss);
+        values.set_real(ev::GEAR_LOSS, en.gear_loss);
+        values.set_real(ev::DMF_LOSS, dmf_loss);
+        values.set_real(ev::STORED, stored);
+        let sinks = en.road
+            + en.brake
+            + en.ice_loss
+            + en.ice_friction
+            + en.mg_loss
+            + en.battery_loss
+            + en.auxiliary
+            + en.clutch_loss
+            + en.gear_loss
+            + dmf_loss;
+        values.set_real(
+            ev::BALANCE_ERROR,
+            en.fuel + en.battery - sinks - (stored - en.initial_stored),
+        );
+    }
+}
+
+impl Model for HybridVehicle {
+    fn info() -> &'static ModelInfo {
+        &vars::INFO
+    }
+
+    fn initialize(
+        values: &mut Values,
+        _start_time: f64,
+        log: &mut dyn Log,
+    ) -> Result<Self, String> {
+        Self::check_inputs(values)?;
+        let vehicle = params::vehicle(values)?;
+        let ice_params = params::ice(values)?;
+        let mg_params = params::mg(values);
+        let battery_params = params::battery(values)?;
+        let k0_params = read_wet_clutch_params!(values, vars::k0, "k0.")?;
+        let transmission_params = read_transmission_params!(values, vars::gearbox, "gearbox.")?;
+        let sun_teeth = f64::from(values.integer(vars::input_pgs::SUN_TEETH));
+        let ring_teeth = f64::from(values.integer(vars::input_pgs::RING_TEETH));
+        if ring_teeth <= sun_teeth {
+            return Err(format!(
+                "inputPgs.ringTeeth ({ring_teeth}) must exceed inputPgs.sunTeeth ({sun_teeth})"
+            ));
+        }
+        let z_input = ring_teeth / sun_teeth;
+
+        let mut net = Network::new();
+        let engine =
+            net.body(values.real(vars::ice::INERTIA) + values.real(vars::dmf::PRIMARY_INERTIA));
+        let ring = net.body(values.real(vars::dmf::SECONDARY_INERTIA));
+        let mg = net.body(values.real(vars::mg::INERTIA));
+        let carrier = net.body(values.real(vars::input_pgs::CARRIER_INERTIA));
+        let gearbox_output = net.body(values.real(vars::final_drive::INERTIA));
+        let wheel = net.body(vehicle.wheel_body_inertia());
+        // The transmission first, so that its loss pairs are pairs 0..3.
+        let transmission = Transmission::new(
+            &mut net,
+            carrier,
+            gearbox_output,
+            transmission_params,
+            demanded_gear(values),
+            commanded_currents(values),
+        );
+        let input_pgs_row = net.constraints.len();
+        net.planetary(mg, ring, carrier, z_input);
+        let final_drive_row = net.constraints.len();
+        net.gear(gearbox_output, wheel, 1.0 / vehicle.final_drive_ratio);
+        let ice_friction = net.friction(engine, Node::Ground, 0.0);
+        let k0 = net.friction(ring, mg, values.real(vars::k0::DRAG_COEFFICIENT));
+        let brake = net.friction(wheel, Node::Ground, 0.0);
+        let rolling = net.friction(wheel, Node::Ground, 0.0);
+        let dmf = net.coupling(
+            engine,
+            ring,
+            values.real(vars::dmf::STIFFNESS),
+            values.real(vars::dmf::DAMPING),
+        );
+        let ice_viscous = net.coupling(engine, Node::Ground, 0.0, ice_params.viscous_friction);
+        let input_pgs_loss = net.torque_pair(carrier, mg);
+        let final_drive_loss = net.torque_pair(Node::Ground, gearbox_output);
+        debug_assert_eq!(input_pgs_loss, 3);
+        let b = Bodies {
+            engine: body(engine),
+            ring: body(ring),
+            mg: body(mg),
+            carrier: body(carrier),
+            gearbox_output: body(gearbox_output),
+            wheel: body(wheel),
+        };
+        let e = Elements {
+            ice_friction,
+            k0,
+            brake,
+            rolling,
+            dmf,
+            ice_viscous,
+            input_pgs_row,
+            final_drive_row,
+            input_pgs_loss,
+            final_drive_loss,
+        };
+        let k0_clutch = WetClutch::steady(&k0_params, values.real(vars::K0_SOLENOID_CURRENT));
+        let battery = Battery::new(&battery_params, values.real(vars::battery::SOC_START));
+        let n = net.body_count();
+        let nf = net.frictions.len();
+        let np = net.torque_pairs.len();
+        let mut model = HybridVehicle {
+            vehicle,
+            ice_params,
+            mg_params,
+            battery_params,
+            k0_params,
+            input_pgs_efficiency: values.real(vars::input_pgs::MESH_EFFICIENCY),
+            z_input,
+            ice: Ice::default(),
+            battery,
+            k0: k0_clutch,
+            transmission,
+            state: NetworkState::new(&net, vec![0.0; n]),
+            net,
+            b,
+            e,
+            max_step: values.real(vars::MAX_INTERNAL_STEP),
+            torque: vec![0.0; n],
+            capacity: vec![0.0; nf],
+            static_capacity: vec![0.0; nf],
+            pair_torque: vec![0.0; np],
+            mg_torque: 0.0,
+            mg_range: (0.0, 0.0),
+            mg_limited: false,
+            mg_electric_power: 0.0,
+            brake_torque: values
+                .real(vars::BRAKE_TORQUE_REQUEST)
+                .min(model_max_brake(values)),
+            brake_limited: false,
+            fuel_mass_flow: 0.0,
+            fuel_mass: 0.0,
+            distance: 0.0,
+            energies: Energies::default(),
+            result: StepResult::default(),
+            ws: Workspace::default(),
+        };
+        // Speeds consistent with the engaged gear and K0, the vehicle at its start speed and
+        // the engine at rest.
+        let mut locked = vec![false; nf];
+        model.transmission.initially_locked(&mut locked);
+        locked[e.k0] = model.k0.capacity(&model.k0_params) > 0.0;
+        let mut guess = vec![0.0; n];
+        let mut weights = vec![1e-6; n];
+        guess[b.wheel] = values.real(vars::vehicle::SPEED_START) / model.vehicle.wheel_radius;
+        weights[b.wheel] = 1.0;
+        weights[b.ring] = 1e-3;
+        weights[b.engine] = 1.0;
+        model.state.omega = operators::consistent_speeds(&model.net, &locked, &guess, &weights);
+        model.prepare_network_inputs(values);
+        let inputs = StepInputs {
+            torque: &model.torque,
+            driven_speed: &[],
+            capacity: &model.capacity,
+            static_capacity: &model.static_capacity,
+            pair_torque: &model.pair_torque,
+        };
+        solver::evaluate(
+            &model.net,
+            &mut model.state,
+            &inputs,
+            model.max_step,
+            &mut model.ws,
+            &mut model.result,
+        );
+        model.energies.initial_stored = model.stored_energy();
+        model.energies.initial_dmf_spring = model.dmf_spring_energy();
+        let output_torque = model.output_torque();
+        model
+            .transmission
+            .start(&model.net, &model.state, output_torque);
+        log_event!(
+            log,
+            "start: gear {}, K0 {}, vehicle at {:.2} m/s",
+            model.transmission.gear_number(&model.net, &model.state),
+            if model.state.mode[e.k0] == FrictionMode::Locked {
+                "locked"
+            } else {
+                "open"
+            },
+            model.vehicle_speed()
+        );
+        model.write_outputs(values);
+        Ok(model)
+    }
+
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        time: f64,
+        step: f64,
+        log: &mut dyn Log,
+    ) -> Result<(), String> {
+        Self::check_inputs(values)?;
+        let substeps = (step / self.max_step).ceil().max(1.0) as usize;
+        let h = step / substeps as f64;
+        for k in 0..substeps {
+            self.substep(values, time + (k + 1) as f64 * h, h, log);
+        }
+        self.write_outputs(values);
+        Ok(())
+    }
+}
+
+fn model_max_brake(values: &Values) -> f64 {
+    values.real(vars::brake::MAX_TORQUE)
+}
