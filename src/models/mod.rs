@@ -4,6 +4,7 @@
 
 pub mod clutch;
 pub mod gearbox;
+pub mod hybrid_controller;
 pub mod hybrid_vehicle;
 
 mod transmission_params;
@@ -16,4 +17,5 @@ pub const REGISTRY: &[Registration] = &[
     Registration::of::<clutch::Clutch>(),
     Registration::of::<gearbox::Gearbox>(),
     Registration::of::<hybrid_vehicle::HybridVehicle>(),
+    Registration::of::<hybrid_controller::HybridController>(),
 ];

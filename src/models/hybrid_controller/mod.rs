@@ -1,0 +1,185 @@
+//! The HybridController FMU: a reference controller for the HybridVehicle FMU — a driver that
+//! follows the drive cycle, the hybrid control unit (modes, torque split, charge sustaining,
+//! regenerative braking, start-stop) and the transmission control unit (gear schedule). Every
+//! output carries the name of the HybridVehicle input it drives, every input the name of the
+//! HybridVehicle output it reads, so a user can swap in their own controller.
+
+mod driver;
+mod hcu;
+mod tcu;
+mod variables;
+
+use crate::log_event;
+use crate::model::{Log, Model};
+use crate::variables::{ModelInfo, Values};
+use driver::{Driver, DriverParams};
+use hcu::{Hcu, HcuParams, Inputs};
+use serde::{Deserialize, Serialize};
+use tcu::{Tcu, TcuParams};
+use variables as vars;
+
+#[derive(Clone, Serialize, Deserialize)]
+pub struct HybridController {
+    driver_params: DriverParams,
+    tcu_params: TcuParams,
+    hcu_params: HcuParams,
+    final_drive: f64,
+    driver: Driver,
+    tcu: Tcu,
+    hcu: Hcu,
+    wheel_torque: f64,
+}
+
+impl HybridController {
+    fn write_outputs(&self, values: &mut Values, c: &hcu::Commands) {
+        values.set_boolean(vars::ICE_ON, c.ice_on);
+        values.set_real(vars::ICE_TORQUE_REQUEST, c.ice_torque);
+        values.set_real(vars::MG_TORQUE_REQUEST, c.mg_torque);
+        values.set_real(vars::BRAKE_TORQUE_REQUEST, c.brake_torque);
+        values.set_real(vars::K0_SOLENOID_CURRENT, c.k0_current);
+        values.set_integer(vars::GEAR_DEMAND, self.tcu.gear);
+        values.set_boolean(vars::TRANSMISSION_LOCK, c.transmission_lock);
+        values.set_boolean(vars::NEUTRAL, false);
+        values.set_integer(vars::hcu::MODE, self.hcu.mode as i32);
+        values.set_real(vars::driver::WHEEL_TORQUE_DEMAND, self.wheel_torque);
+        values.set_real(vars::driver::SPEED_ERROR, self.driver.speed_error);
+    }
+
+    fn check_inputs(values: &Values) -> Result<(), String> {
+        for (name, v) in [
+            ("targetSpeed", vars::TARGET_SPEED),
+            ("vehicleSpeed", vars::VEHICLE_SPEED),
+            ("iceSpeed", vars::ICE_SPEED),
+            ("mgSpeed", vars::MG_SPEED),
+            ("iceTorqueMax", vars::ICE_TORQUE_MAX),
+            ("mgTorqueMax", vars::MG_TORQUE_MAX),
+            ("mgTorqueMin", vars::MG_TORQUE_MIN),
+            ("torqueReductionRequest", vars::TORQUE_REDUCTION_REQUEST),
+        ] {
+            let x = values.real(v);
+            if !x.is_finite() {
+                return Err(format!("{name} = {x} is not finite"));
+            }
+        }
+        Ok(())
+    }
+
+    fn control(&mut self, values: &Values, h: f64, log: &mut dyn Log) -> hcu::Commands {
+        let target = values.real(vars::TARGET_SPEED);
+        let speed = values.real(vars::VEHICLE_SPEED);
+        self.wheel_torque = self.driver.wheel_torque(&self.driver_params, target, speed, h);
+        let plant_gear = values.integer(vars::GEAR);
+        let gear = if (1..=6).contains(&plant_gear) { plant_gear } else { self.tcu.gear };
+        let input_per_wheel = 1.0 / (self.tcu_params.ratio[(gear - 1) as usize] * self.final_drive);
+        let inputs = Inputs {
+            target_speed: target,
+            vehicle_speed: speed,
+            ice_speed: values.real(vars::ICE_SPEED),
+            mg_speed: values.real(vars::MG_SPEED),
+            gear,
+            k0_locked: values.boolean(vars::K0_LOCKED),
+            ice_running: values.boolean(vars::ICE_RUNNING),
+            ice_torque_max: values.real(vars::ICE_TORQUE_MAX),
+            mg_torque_max: values.real(vars::MG_TORQUE_MAX),
+            mg_torque_min: values.real(vars::MG_TORQUE_MIN),
+            soc: values.real(vars::SOC),
+            torque_reduction: values.real(vars::TORQUE_REDUCTION_REQUEST),
+            wheel_torque: self.wheel_torque,
+            input_per_wheel,
+        };
+        let before = self.hcu.mode;
+        let commands = self.hcu.step(&self.hcu_params, &inputs);
+        if self.hcu.mode != before {
+            log_event!(log, "mode {:?} → {:?} at {:.2} m/s", before, self.hcu.mode, speed);
+        }
+        if commands.first_gear {
+            self.tcu.force(1);
+        } else {
+            let available = (inputs.ice_torque_max + inputs.mg_torque_max).max(1.0);
+            let load = self.wheel_torque * input_per_wheel / available;
+            let wheel = speed / self.driver_params.wheel_radius;
+            self.tcu.step(&self.tcu_params, wheel, self.final_drive, load, values.boolean(vars::SHIFT_ACTIVE), h);
+        }
+        commands
+    }
+}
+
+impl Model for HybridController {
+    fn info() -> &'static ModelInfo {
+        &vars::INFO
+    }
+
+    fn initialize(values: &mut Values, _start_time: f64, log: &mut dyn Log) -> Result<Self, String> {
+        Self::check_inputs(values)?;
+        let r = |v| values.real(v);
+        let driver_params = DriverParams {
+            kp: r(vars::driver::PROPORTIONAL_GAIN),
+            ki: r(vars::driver::INTEGRAL_GAIN),
+            mass: r(vars::driver::MASS_ESTIMATE),
+            drag_area: r(vars::driver::DRAG_AREA),
+            rolling_resistance: r(vars::driver::ROLLING_RESISTANCE),
+            air_density: r(vars::driver::AIR_DENSITY),
+            wheel_radius: r(vars::driver::WHEEL_RADIUS),
+            standstill_speed: r(vars::driver::STANDSTILL_SPEED),
+        };
+        let ratio: [f64; 6] = std::array::from_fn(|i| r(vars::tcu::RATIO[i]));
+        if ratio.windows(2).any(|w| w[1] >= w[0]) {
+            return Err("tcu.ratio[1..6] must decrease from first to sixth gear".into());
+        }
+        let tcu_params = TcuParams {
+            ratio,
+            upshift_low: r(vars::tcu::UPSHIFT_SPEED_LOW),
+            upshift_high: r(vars::tcu::UPSHIFT_SPEED_HIGH),
+            downshift_low: r(vars::tcu::DOWNSHIFT_SPEED_LOW),
+            downshift_high: r(vars::tcu::DOWNSHIFT_SPEED_HIGH),
+            minimum_gear_time: r(vars::tcu::MINIMUM_GEAR_TIME),
+        };
+        if tcu_params.downshift_low >= tcu_params.upshift_low || tcu_params.downshift_high >= tcu_params.upshift_high {
+            return Err("tcu: downshift speeds must lie below the upshift speeds (hysteresis)".into());
+        }
+        let hcu_params = HcuParams {
+            z: 67.0 / 28.0,
+            soc_target: r(vars::hcu::SOC_TARGET),
+            soc_gain: r(vars::hcu::SOC_GAIN),
+            regen_reserve: r(vars::hcu::REGEN_RESERVE),
+            battery_energy: r(vars::hcu::BATTERY_ENERGY),
+            mass: r(vars::driver::MASS_ESTIMATE),
+            electric_soc_threshold: r(vars::hcu::ELECTRIC_SOC_THRESHOLD),
+            electric_power_limit: r(vars::hcu::ELECTRIC_POWER_LIMIT),
+            electric_speed_limit: r(vars::hcu::ELECTRIC_SPEED_LIMIT),
+            crank_torque: r(vars::hcu::CRANK_TORQUE),
+            launch_ice_speed: r(vars::hcu::LAUNCH_ICE_SPEED),
+            ice_speed_gain: r(vars::hcu::ICE_SPEED_GAIN),
+            k0_close_slip: r(vars::hcu::K0_CLOSE_SLIP),
+            k0_open_speed: r(vars::hcu::K0_OPEN_SPEED),
+            k0_current: r(vars::hcu::K0_CURRENT),
+            brake_hold_torque: r(vars::hcu::BRAKE_HOLD_TORQUE),
+            regen_speed_min: r(vars::hcu::REGEN_SPEED_MIN),
+            stop_speed: r(vars::hcu::STOP_SPEED),
+            standstill_speed: driver_params.standstill_speed,
+            wheel_radius: driver_params.wheel_radius,
+            engine_drag: (15.0, 0.03),
+        };
+        let mut model = HybridController {
+            driver_params,
+            tcu_params,
+            hcu_params,
+            final_drive: r(vars::driver::FINAL_DRIVE_RATIO),
+            driver: Driver::default(),
+            tcu: Tcu::new(),
+            hcu: Hcu::default(),
+            wheel_torque: 0.0,
+        };
+        let commands = model.control(values, 0.01, log);
+        model.driver = Driver::default();
+        model.write_outputs(values, &commands);
+        Ok(model)
+    }
+
+    fn do_step(&mut self, values: &mut Values, _time: f64, step: f64, log: &mut dyn Log) -> Result<(), String> {
+        Self::check_inputs(values)?;
+        let commands = self.control(values, step, log);
+        self.write_outputs(values, &commands);
+        Ok(())
+    }
+}

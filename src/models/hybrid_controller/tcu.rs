@@ -1,0 +1,103 @@
+//! Transmission control: a gear schedule over gearbox input speed and load with hysteresis and
+//! a minimum time in gear, so that the gears never hunt.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TcuParams {
+    pub ratio: [f64; 6],
+    pub upshift_low: f64,
+    pub upshift_high: f64,
+    pub downshift_low: f64,
+    pub downshift_high: f64,
+    pub minimum_gear_time: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Tcu {
+    pub gear: i32,
+    time_in_gear: f64,
+}
+
+impl Tcu {
+    pub fn new() -> Self {
+        Tcu { gear: 1, time_in_gear: 0.0 }
+    }
+
+    /// Forces a gear (e.g. first gear for launch) and restarts the gear timer on a change.
+    pub fn force(&mut self, gear: i32) {
+        if gear != self.gear {
+            self.gear = gear;
+            self.time_in_gear = 0.0;
+        }
+    }
+
+    /// Gearbox input speed in gear `g` for wheel speed `wheel` [rad/s].
+    pub fn input_speed(p: &TcuParams, g: i32, wheel: f64, final_drive: f64) -> f64 {
+        wheel * final_drive * p.ratio[(g - 1) as usize]
+    }
+
+    /// Advances the schedule; `load` in [0, 1] is the share of the available drive torque
+    /// asked for; `shifting` holds the gear while a shift runs.
+    pub fn step(&mut self, p: &TcuParams, wheel: f64, final_drive: f64, load: f64, shifting: bool, h: f64) -> i32 {
+        self.time_in_gear += h;
+        if shifting || self.time_in_gear < p.minimum_gear_time {
+            return self.gear;
+        }
+        let load = load.clamp(0.0, 1.0);
+        let up = p.upshift_low + (p.upshift_high - p.upshift_low) * load;
+        let down = p.downshift_low + (p.downshift_high - p.downshift_low) * load;
+        let n = Self::input_speed(p, self.gear, wheel, final_drive);
+        if self.gear < 6 && n > up {
+            // Only if the next gear keeps the input above the downshift line (hysteresis).
+            let next = Self::input_speed(p, self.gear + 1, wheel, final_drive);
+            if next > down * 1.1 {
+                self.force(self.gear + 1);
+            }
+        } else if self.gear > 1 && n < down {
+            self.force(self.gear - 1);
+        }
+        self.gear
+    }
+}
+
+impl Default for Tcu {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p() -> TcuParams {
+        TcuParams {
+            ratio: [3.53, 2.14, 1.475, 1.156, 0.867, 0.677],
+            upshift_low: 188.5,
+            upshift_high: 366.5,
+            downshift_low: 104.7,
+            downshift_high: 209.4,
+            minimum_gear_time: 1.5,
+        }
+    }
+
+    #[test]
+    fn no_hunting_at_a_constant_speed() {
+        let mut t = Tcu::new();
+        let mut changes = 0;
+        let mut last = t.gear;
+        // Sweep to 20 m/s wheel speed and hold it with a fluctuating load.
+        for k in 0..20000 {
+            let wheel = (k as f64 * 0.001).min(20.0) / 0.36;
+            let load = 0.3 + 0.2 * ((k as f64) * 0.01).sin();
+            let g = t.step(&p(), wheel, 3.5, load, false, 0.01);
+            if g != last {
+                changes += 1;
+                last = g;
+            }
+        }
+        assert!(changes <= 6, "{changes} gear changes");
+        assert!(t.gear >= 4);
+    }
+}
