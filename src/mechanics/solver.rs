@@ -68,6 +68,11 @@ pub struct StepResult {
     pub coupling_torque: Vec<f64>,
     /// Work that flowed into each coupling from its ends during the step.
     pub coupling_work: Vec<f64>,
+    /// Energy the damper of each coupling dissipated during the step, c·φ̇²·dt with the
+    /// step's (implicit) end speed: never negative. The difference between the work into a
+    /// coupling and its damping loss plus the change of its spring energy is the (small)
+    /// numerical dissipation of the implicit step.
+    pub coupling_damping: Vec<f64>,
     /// Work of the external torque on each body during the step.
     pub external_work: Vec<f64>,
     /// Work done on the network by each driven node during the step.
@@ -294,6 +299,7 @@ impl StepResult {
             (&mut self.friction_work, nf),
             (&mut self.coupling_torque, nc),
             (&mut self.coupling_work, nc),
+            (&mut self.coupling_damping, nc),
             (&mut self.external_work, n),
             (&mut self.driven_work, net.driven_count),
             (&mut self.pair_work, net.torque_pairs.len()),
@@ -416,6 +422,13 @@ fn determine_modes(
 ) -> bool {
     let nf = net.frictions.len();
     let eps = slip_epsilon(&state.omega);
+    // An element with no capacity left is open, even if nothing has moved since it held.
+    for k in 0..nf {
+        if state.mode[k] == FrictionMode::Locked && inputs.static_capacity[k] <= 0.0 {
+            state.mode[k] = FrictionMode::Slipping;
+            state.direction[k] = 0.0;
+        }
+    }
     // Elements at zero slip that can hold are tried locked first.
     for k in 0..nf {
         if state.mode[k] == FrictionMode::Slipping
@@ -487,18 +500,6 @@ fn determine_modes(
     }
     // Not settled: leave the solution consistent with the modes as they stand.
     solve(net, state, inputs, h, ws, result);
-    if std::env::var("PTFMU_DEBUG").is_ok() {
-        let torques: Vec<f64> = (0..nf)
-            .map(|k| element_torque(net, state, inputs, ws, k))
-            .collect();
-        eprintln!(
-            "unsettled: modes {:?} torques {:?} static {:?} slips {:?}",
-            state.mode,
-            torques,
-            inputs.static_capacity,
-            (0..nf).map(|k| state.slip(net, k)).collect::<Vec<_>>()
-        );
-    }
     false
 }
 
@@ -546,6 +547,7 @@ fn advance(
         state.twist[k] = phi1;
         result.coupling_torque[k] = t;
         result.coupling_work[k] += t * 0.5 * (w0 + w1) * dt;
+        result.coupling_damping[k] += c.damping * w1 * w1 * dt;
         // The coupling pushes `a` with −t and `b` with +t: a driver at `b` receives t·ω, so it
         // does −t·ω·dt of work on the network (and +t·ω·dt at `a`).
         if let Node::Driven(j) = c.a {

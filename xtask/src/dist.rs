@@ -86,6 +86,21 @@ pub fn dist() -> Result<Vec<PathBuf>> {
     util::create_dir_all(&out_dir)?;
     remove_stale(&out_dir, &models)?;
 
+    // The library picks the model by GUID; a GUID that is not even in the binary means
+    // fmi2Instantiate will reject that FMU (a model description without its model yet).
+    for m in &models {
+        let guid = m.md.guid().as_bytes();
+        if !library.windows(guid.len()).any(|w| w == guid) {
+            println!(
+                "warning: {} does not contain the GUID {} of {}: its fmi2Instantiate will not \
+                 know this model (not implemented yet?)",
+                rel(&library_path),
+                m.md.guid(),
+                m.md.model_name()
+            );
+        }
+    }
+
     let mut written = Vec::new();
     for m in &models {
         let path = out_dir.join(format!("{}.fmu", m.md.model_name()));

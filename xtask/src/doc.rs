@@ -114,7 +114,12 @@ pub fn render(md: &ModelDescription, source: &str, fragment: Option<&str>) -> St
     meta_table(&mut h, md);
 
     if let Some(fragment) = fragment {
-        h.push_str("<h2 id=\"model\">Model</h2>\n<section class=\"model-doc\">\n");
+        // The author's fragment usually brings its own <h2> sections; add one only if not.
+        if fragment.contains("<h2") {
+            h.push_str("<section id=\"model\" class=\"model-doc\">\n");
+        } else {
+            h.push_str("<h2 id=\"model\">Model</h2>\n<section class=\"model-doc\">\n");
+        }
         h.push_str(fragment.trim());
         h.push_str("\n</section>\n");
     }

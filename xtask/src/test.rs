@@ -1,5 +1,5 @@
 //! `cargo xtask test`: the whole test suite, one announced step after another, stopping at
-//! the first failure. The last line is `xtask test: N passed, N failed` (steps).
+//! the first failure. The last line is `summary: N passed, N failed` (steps).
 
 use std::process::Command;
 
@@ -138,7 +138,7 @@ pub fn test(quick: bool) -> Result<()> {
         };
         println!("  {:<58} {status}", step.title);
     }
-    println!("xtask test: {passed} passed, {failures} failed");
+    println!("summary: {passed} passed, {failures} failed");
 
     if failures > 0 {
         // The error itself was printed above; exit non-zero without repeating it.

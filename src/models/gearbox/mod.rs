@@ -57,8 +57,7 @@ struct Energies {
     friction: f64,
     mesh: f64,
     drag: f64,
-    port_coupling_work: f64,
-    initial_spring: f64,
+    compliance: f64,
 }
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -166,10 +165,7 @@ impl Gearbox {
         values.set_real(vars::energy::FRICTION, en.friction);
         values.set_real(vars::energy::MESH, en.mesh);
         values.set_real(vars::energy::DRAG, en.drag);
-        values.set_real(
-            vars::energy::COMPLIANCE,
-            en.port_coupling_work - (spring - en.initial_spring),
-        );
+        values.set_real(vars::energy::COMPLIANCE, en.compliance);
         values.set_real(
             vars::energy::STORED,
             self.state.kinetic_energy(&self.net) + spring,
@@ -242,8 +238,8 @@ impl Gearbox {
             .filter_map(|f| f.drag_coupling)
             .map(|c| r.coupling_work[c])
             .sum::<f64>();
-        en.port_coupling_work +=
-            r.coupling_work[self.input_coupling] + r.coupling_work[self.output_coupling];
+        en.compliance +=
+            r.coupling_damping[self.input_coupling] + r.coupling_damping[self.output_coupling];
     }
 }
 
@@ -332,7 +328,6 @@ impl Model for Gearbox {
             &mut model.ws,
             &mut model.result,
         );
-        model.energies.initial_spring = model.state.spring_energy(&model.net);
         model.transmission.start(
             &model.net,
             &model.state,

@@ -42,7 +42,8 @@ impl Driver {
             return 0.0;
         }
         let road = if target > p.standstill_speed {
-            p.mass * GRAVITY * p.rolling_resistance + 0.5 * p.air_density * p.drag_area * target * target
+            p.mass * GRAVITY * p.rolling_resistance
+                + 0.5 * p.air_density * p.drag_area * target * target
         } else {
             0.0
         };

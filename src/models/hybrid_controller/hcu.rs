@@ -100,7 +100,9 @@ pub struct Hcu {
 
 impl Default for Hcu {
     fn default() -> Self {
-        Hcu { mode: Mode::Stopped }
+        Hcu {
+            mode: Mode::Stopped,
+        }
     }
 }
 
@@ -120,10 +122,14 @@ impl Hcu {
                     Mode::Starting
                 }
             }
-            Mode::Starting if i.ice_running && i.ice_speed > 0.8 * p.launch_ice_speed => Mode::Launch,
+            Mode::Starting if i.ice_running && i.ice_speed > 0.8 * p.launch_ice_speed => {
+                Mode::Launch
+            }
             Mode::Launch if stopped => Mode::Stopped,
             Mode::Launch if i.k0_locked => Mode::Hybrid,
-            Mode::Hybrid | Mode::Electric if i.gear <= 1 && i.ice_speed < p.k0_open_speed && i.wheel_torque <= 0.0 => {
+            Mode::Hybrid | Mode::Electric
+                if i.gear <= 1 && i.ice_speed < p.k0_open_speed && i.wheel_torque <= 0.0 =>
+            {
                 Mode::Stopping
             }
             Mode::Hybrid if self.electric_allowed(p, i, 1.0) => Mode::Electric,
@@ -149,7 +155,10 @@ impl Hcu {
     pub fn step(&mut self, p: &HcuParams, i: &Inputs) -> Commands {
         self.transition(p, i);
         let t_in = i.wheel_torque * i.input_per_wheel;
-        let mut c = Commands { first_gear: true, ..Default::default() };
+        let mut c = Commands {
+            first_gear: true,
+            ..Default::default()
+        };
         match self.mode {
             Mode::Stopped => {
                 c.brake_torque = p.brake_hold_torque;
@@ -168,7 +177,11 @@ impl Hcu {
                 c.mg_torque = (t_carrier / (1.0 + p.z)).clamp(i.mg_torque_min, i.mg_torque_max);
                 let reaction = p.z * c.mg_torque;
                 c.ice_torque = reaction + p.ice_speed_gain * (p.launch_ice_speed - i.ice_speed);
-                c.brake_torque = if i.wheel_torque < 0.0 { -i.wheel_torque } else { 0.0 };
+                c.brake_torque = if i.wheel_torque < 0.0 {
+                    -i.wheel_torque
+                } else {
+                    0.0
+                };
                 // Sun and ring meet: close K0 (nearly synchronous, so gently).
                 if (i.mg_speed - i.ice_speed).abs() < p.k0_close_slip {
                     c.k0_current = p.k0_current;
@@ -206,9 +219,17 @@ impl Hcu {
                 } else {
                     // Braking: recover with the MG, the friction brakes take the rest.
                     c.ice_torque = -1.0;
-                    let regen = if i.vehicle_speed > p.regen_speed_min { t_in.max(i.mg_torque_min) } else { 0.0 };
+                    let regen = if i.vehicle_speed > p.regen_speed_min {
+                        t_in.max(i.mg_torque_min)
+                    } else {
+                        0.0
+                    };
                     c.mg_torque = regen.min(0.0);
-                    let regen_wheel = if i.input_per_wheel > 0.0 { c.mg_torque / i.input_per_wheel } else { 0.0 };
+                    let regen_wheel = if i.input_per_wheel > 0.0 {
+                        c.mg_torque / i.input_per_wheel
+                    } else {
+                        0.0
+                    };
                     c.brake_torque = (regen_wheel - i.wheel_torque).max(0.0);
                 }
             }

@@ -67,9 +67,15 @@ impl HybridController {
     fn control(&mut self, values: &Values, h: f64, log: &mut dyn Log) -> hcu::Commands {
         let target = values.real(vars::TARGET_SPEED);
         let speed = values.real(vars::VEHICLE_SPEED);
-        self.wheel_torque = self.driver.wheel_torque(&self.driver_params, target, speed, h);
+        self.wheel_torque = self
+            .driver
+            .wheel_torque(&self.driver_params, target, speed, h);
         let plant_gear = values.integer(vars::GEAR);
-        let gear = if (1..=6).contains(&plant_gear) { plant_gear } else { self.tcu.gear };
+        let gear = if (1..=6).contains(&plant_gear) {
+            plant_gear
+        } else {
+            self.tcu.gear
+        };
         let input_per_wheel = 1.0 / (self.tcu_params.ratio[(gear - 1) as usize] * self.final_drive);
         let inputs = Inputs {
             target_speed: target,
@@ -90,7 +96,13 @@ impl HybridController {
         let before = self.hcu.mode;
         let commands = self.hcu.step(&self.hcu_params, &inputs);
         if self.hcu.mode != before {
-            log_event!(log, "mode {:?} → {:?} at {:.2} m/s", before, self.hcu.mode, speed);
+            log_event!(
+                log,
+                "mode {:?} → {:?} at {:.2} m/s",
+                before,
+                self.hcu.mode,
+                speed
+            );
         }
         if commands.first_gear {
             self.tcu.force(1);
@@ -98,7 +110,14 @@ impl HybridController {
             let available = (inputs.ice_torque_max + inputs.mg_torque_max).max(1.0);
             let load = self.wheel_torque * input_per_wheel / available;
             let wheel = speed / self.driver_params.wheel_radius;
-            self.tcu.step(&self.tcu_params, wheel, self.final_drive, load, values.boolean(vars::SHIFT_ACTIVE), h);
+            self.tcu.step(
+                &self.tcu_params,
+                wheel,
+                self.final_drive,
+                load,
+                values.boolean(vars::SHIFT_ACTIVE),
+                h,
+            );
         }
         commands
     }
@@ -109,7 +128,11 @@ impl Model for HybridController {
         &vars::INFO
     }
 
-    fn initialize(values: &mut Values, _start_time: f64, log: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(
+        values: &mut Values,
+        _start_time: f64,
+        log: &mut dyn Log,
+    ) -> Result<Self, String> {
         Self::check_inputs(values)?;
         let r = |v| values.real(v);
         let driver_params = DriverParams {
@@ -133,9 +156,15 @@ impl Model for HybridController {
             downshift_low: r(vars::tcu::DOWNSHIFT_SPEED_LOW),
             downshift_high: r(vars::tcu::DOWNSHIFT_SPEED_HIGH),
             minimum_gear_time: r(vars::tcu::MINIMUM_GEAR_TIME),
+            load_filter_time: r(vars::tcu::LOAD_FILTER_TIME),
+            load_hysteresis: r(vars::tcu::LOAD_HYSTERESIS),
         };
-        if tcu_params.downshift_low >= tcu_params.upshift_low || tcu_params.downshift_high >= tcu_params.upshift_high {
-            return Err("tcu: downshift speeds must lie below the upshift speeds (hysteresis)".into());
+        if tcu_params.downshift_low >= tcu_params.upshift_low
+            || tcu_params.downshift_high >= tcu_params.upshift_high
+        {
+            return Err(
+                "tcu: downshift speeds must lie below the upshift speeds (hysteresis)".into(),
+            );
         }
         let hcu_params = HcuParams {
             z: 67.0 / 28.0,
@@ -176,7 +205,13 @@ impl Model for HybridController {
         Ok(model)
     }
 
-    fn do_step(&mut self, values: &mut Values, _time: f64, step: f64, log: &mut dyn Log) -> Result<(), String> {
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        _time: f64,
+        step: f64,
+        log: &mut dyn Log,
+    ) -> Result<(), String> {
         Self::check_inputs(values)?;
         let commands = self.control(values, step, log);
         self.write_outputs(values, &commands);

@@ -11,17 +11,24 @@ pub struct TcuParams {
     pub downshift_low: f64,
     pub downshift_high: f64,
     pub minimum_gear_time: f64,
+    pub load_filter_time: f64,
+    pub load_hysteresis: f64,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Tcu {
     pub gear: i32,
     time_in_gear: f64,
+    filtered_load: f64,
 }
 
 impl Tcu {
     pub fn new() -> Self {
-        Tcu { gear: 1, time_in_gear: 0.0 }
+        Tcu {
+            gear: 1,
+            time_in_gear: 0.0,
+            filtered_load: 0.0,
+        }
     }
 
     /// Forces a gear (e.g. first gear for launch) and restarts the gear timer on a change.
@@ -39,19 +46,36 @@ impl Tcu {
 
     /// Advances the schedule; `load` in [0, 1] is the share of the available drive torque
     /// asked for; `shifting` holds the gear while a shift runs.
-    pub fn step(&mut self, p: &TcuParams, wheel: f64, final_drive: f64, load: f64, shifting: bool, h: f64) -> i32 {
+    pub fn step(
+        &mut self,
+        p: &TcuParams,
+        wheel: f64,
+        final_drive: f64,
+        load: f64,
+        shifting: bool,
+        h: f64,
+    ) -> i32 {
         self.time_in_gear += h;
+        let load = load.clamp(0.0, 1.0);
+        self.filtered_load += if p.load_filter_time > 0.0 {
+            (load - self.filtered_load) * (1.0 - (-h / p.load_filter_time).exp())
+        } else {
+            load - self.filtered_load
+        };
         if shifting || self.time_in_gear < p.minimum_gear_time {
             return self.gear;
         }
-        let load = load.clamp(0.0, 1.0);
-        let up = p.upshift_low + (p.upshift_high - p.upshift_low) * load;
-        let down = p.downshift_low + (p.downshift_high - p.downshift_low) * load;
+        let line = |low: f64, high: f64, l: f64| low + (high - low) * l.min(1.0);
+        let load = self.filtered_load;
+        let up = line(p.upshift_low, p.upshift_high, load);
+        let down = line(p.downshift_low, p.downshift_high, load);
         let n = Self::input_speed(p, self.gear, wheel, final_drive);
         if self.gear < 6 && n > up {
-            // Only if the next gear keeps the input above the downshift line (hysteresis).
+            // Only if the next gear keeps the input clear of the downshift line, even at a
+            // somewhat higher load (hysteresis in speed and in load).
             let next = Self::input_speed(p, self.gear + 1, wheel, final_drive);
-            if next > down * 1.1 {
+            let guard = line(p.downshift_low, p.downshift_high, load + p.load_hysteresis);
+            if next > guard * 1.1 {
                 self.force(self.gear + 1);
             }
         } else if self.gear > 1 && n < down {
@@ -79,6 +103,8 @@ mod tests {
             downshift_low: 104.7,
             downshift_high: 209.4,
             minimum_gear_time: 1.5,
+            load_filter_time: 1.0,
+            load_hysteresis: 0.2,
         }
     }
 

@@ -74,9 +74,8 @@ struct Energies {
     auxiliary: f64,
     clutch_loss: f64,
     gear_loss: f64,
-    dmf_work: f64,
+    dmf_loss: f64,
     initial_stored: f64,
-    initial_dmf_spring: f64,
 }
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -385,14 +384,9 @@ impl HybridVehicle {
             .map(|c| r.coupling_work[c])
             .sum();
         en.gear_loss += drag - r.pair_work.iter().sum::<f64>();
-        en.dmf_work += r.coupling_work[e.dmf];
+        en.dmf_loss += r.coupling_damping[e.dmf];
         let v0 = omega0[self.b.wheel] * self.vehicle.wheel_radius;
         self.distance += 0.5 * (v0 + self.vehicle_speed()) * h;
-    }
-
-    fn dmf_spring_energy(&self) -> f64 {
-        let c = &self.net.couplings[self.e.dmf];
-        0.5 * c.stiffness * self.state.twist[self.e.dmf].powi(2)
     }
 
     fn write_outputs(&self, values: &mut Values) {
@@ -464,7 +458,7 @@ impl HybridVehicle {
         values.set_integer(vars::ICE_STARTS, self.ice.starts);
         values.set_real(vars::BRAKE_TORQUE, self.brake_torque);
         let en = &self.energies;
-        let dmf_loss = en.dmf_work - (self.dmf_spring_energy() - en.initial_dmf_spring);
+        let dmf_loss = en.dmf_loss;
         let stored = self.stored_energy();
         use vars::energy as ev;
         values.set_real(ev::FUEL, en.fuel);
@@ -648,7 +642,6 @@ impl Model for HybridVehicle {
             &mut model.result,
         );
         model.energies.initial_stored = model.stored_energy();
-        model.energies.initial_dmf_spring = model.dmf_spring_energy();
         let output_torque = model.output_torque();
         model
             .transmission
