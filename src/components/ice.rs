@@ -102,34 +102,45 @@ impl Ice {
             return event;
         }
         let t_max = p.max_torque(omega);
-        // Idle speed control: a PI controller on the speed error, whose integral only runs
-        // while it is the one in charge (no wind-up while the driver's request dominates).
+        let friction = p.friction(omega);
+        // Idle speed control: a PI controller on the speed error that may ask for anything
+        // from fuel cut (−friction) to full load. It is in charge when the engine is unloaded
+        // (no positive request), and it keeps a loaded engine from falling below idle.
         let error = p.idle_speed - omega;
-        let idle =
-            (p.idle_gain * error + p.idle_integral_gain * self.idle_integral).clamp(0.0, t_max);
-        let wanted = request.clamp(0.0, t_max);
-        let target = if idle > wanted {
-            self.idle_integral = (self.idle_integral + error * h).max(0.0);
-            idle
+        let pi = p.idle_gain * error + p.idle_integral_gain * self.idle_integral;
+        let (target, idle_in_charge) = if omega > p.max_speed {
+            (-friction, false) // speed limiter: fuel cut
+        } else if request > 0.0 {
+            let wanted = request.min(t_max);
+            let idle = pi.clamp(0.0, t_max);
+            if idle > wanted {
+                (idle, true)
+            } else {
+                (wanted, false)
+            }
+        } else if request < 0.0 && omega > p.idle_speed {
+            (-friction, false) // overrun fuel cut
+        } else {
+            (pi.clamp(-friction, t_max), true)
+        };
+        if idle_in_charge && p.idle_integral_gain > 0.0 {
+            // Integrate without winding up beyond what the output range can use.
+            let limit_hi = t_max / p.idle_integral_gain;
+            let limit_lo = -friction / p.idle_integral_gain;
+            self.idle_integral = (self.idle_integral + error * h).clamp(limit_lo, limit_hi);
         } else {
             self.idle_integral = 0.0;
-            wanted
-        };
-        // Fuel cut: a negative request or the speed limiter.
-        let target = if request < 0.0 && idle <= 0.0 || omega > p.max_speed {
-            0.0
-        } else {
-            target
-        };
+        }
         let decay = (-h / p.time_constant).exp();
         self.net_torque = target + (self.net_torque - target) * decay;
         event
     }
 
-    /// Combustion torque on the crankshaft: the net torque plus the friction it overcomes.
+    /// Combustion torque on the crankshaft: the net torque plus the friction it overcomes
+    /// (zero in fuel cut, when the net torque is −friction or less).
     pub fn indicated_torque(&self, p: &IceParams, omega: f64) -> f64 {
-        if self.running && self.net_torque > 0.0 {
-            self.net_torque + p.friction(omega)
+        if self.running {
+            (self.net_torque + p.friction(omega)).max(0.0)
         } else {
             0.0
         }
@@ -196,6 +207,29 @@ mod tests {
         e.net_torque = 20.0;
         let bsfc_low = e.fuel_mass_flow(&p, omega) / (20.0 * omega) * 3.6e9;
         assert!(bsfc_low > 1.5 * bsfc, "{bsfc_low}");
+    }
+
+    #[test]
+    fn unloaded_engine_above_idle_cuts_fuel_back_to_idle() {
+        let p = params();
+        let mut e = Ice {
+            running: true,
+            ..Default::default()
+        };
+        for _ in 0..500 {
+            e.step(&p, true, 0.0, 120.0, 1e-3);
+        }
+        assert!(
+            e.indicated_torque(&p, 120.0) < p.friction(120.0),
+            "it must not hold 120 rad/s"
+        );
+        for _ in 0..500 {
+            e.step(&p, true, 0.0, 60.0, 1e-3);
+        }
+        assert!(
+            e.indicated_torque(&p, 60.0) > p.friction(60.0),
+            "below idle it must push"
+        );
     }
 
     #[test]

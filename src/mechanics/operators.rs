@@ -79,27 +79,42 @@ pub fn degrees_of_freedom(net: &Network, locked: &[bool]) -> usize {
     net.body_count() - g.rank(1e-9)
 }
 
-/// Speeds that satisfy the constraints with the given elements locked and come closest to
-/// `guess` in the weighted least-squares sense (weights ≥ 0, e.g. large on shafts whose speed
-/// is known).
+/// Speeds that satisfy the constraints with the given elements locked, take exactly the
+/// guessed value on the `pinned` bodies (if the constraints allow), and otherwise come closest
+/// to `guess` in the weighted least-squares sense (weights ≥ 0).
 pub fn consistent_speeds(
     net: &Network,
     locked: &[bool],
     guess: &[f64],
     weights: &[f64],
+    pinned: &[usize],
 ) -> Vec<f64> {
     let n = net.body_count();
     let g = constraint_matrix(net, locked);
     let nullspace = null_space(&g, n);
-    if nullspace.ncols() == 0 {
+    let k = nullspace.ncols();
+    if k == 0 {
         return vec![0.0; n];
     }
+    // minimise ½ qᵀ A q − bᵀ q subject to N_p q = g_p, through its KKT system.
     let w = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(weights));
     let x = nalgebra::DVector::from_column_slice(guess);
-    let lhs = nullspace.transpose() * &w * &nullspace;
-    let rhs = nullspace.transpose() * &w * x;
-    let q = lhs.pseudo_inverse(1e-14).expect("pseudo-inverse") * rhs;
-    (nullspace * q).as_slice().to_vec()
+    let a = nullspace.transpose() * &w * &nullspace;
+    let b = nullspace.transpose() * &w * x;
+    let m = pinned.len();
+    let mut kkt = DMatrix::zeros(k + m, k + m);
+    let mut rhs = nalgebra::DVector::zeros(k + m);
+    kkt.view_mut((0, 0), (k, k)).copy_from(&a);
+    rhs.rows_mut(0, k).copy_from(&b);
+    for (r, &body) in pinned.iter().enumerate() {
+        for c in 0..k {
+            kkt[(k + r, c)] = nullspace[(body, c)];
+            kkt[(c, k + r)] = nullspace[(body, c)];
+        }
+        rhs[k + r] = guess[body];
+    }
+    let solution = kkt.pseudo_inverse(1e-12).expect("pseudo-inverse") * rhs;
+    (nullspace * solution.rows(0, k)).as_slice().to_vec()
 }
 
 fn null_space(g: &DMatrix<f64>, n: usize) -> DMatrix<f64> {

@@ -307,7 +307,8 @@ impl Model for Gearbox {
         guess[output_shaft] = values.real(vars::OUTPUT_SPEED);
         weights[input_shaft] = 1.0;
         weights[output_shaft] = 1.0;
-        model.state.omega = operators::consistent_speeds(&model.net, &locked, &guess, &weights);
+        model.state.omega =
+            operators::consistent_speeds(&model.net, &locked, &guess, &weights, &[]);
         let (cap, stat) = model.capacities();
         let driven = [
             values.real(vars::INPUT_SPEED),

@@ -621,10 +621,11 @@ impl Model for HybridVehicle {
         let mut guess = vec![0.0; n];
         let mut weights = vec![1e-6; n];
         guess[b.wheel] = values.real(vars::vehicle::SPEED_START) / model.vehicle.wheel_radius;
-        weights[b.wheel] = 1.0;
         weights[b.ring] = 1e-3;
-        weights[b.engine] = 1.0;
-        model.state.omega = operators::consistent_speeds(&model.net, &locked, &guess, &weights);
+        model.state.omega =
+            operators::consistent_speeds(&model.net, &locked, &guess, &weights, &[b.wheel]);
+        // The engine turns with the DMF secondary (no spring wind-up at the start).
+        model.state.omega[b.engine] = model.state.omega[b.ring];
         model.prepare_network_inputs(values);
         let inputs = StepInputs {
             torque: &model.torque,
