@@ -78,3 +78,10 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         log: &mut dyn Log,
     ) -> Result<(), String>;
 }
+
+/// Splits a communication step into equal internal sub-steps no longer than `max_step`:
+/// returns their number and length.
+pub fn substeps(step: f64, max_step: f64) -> (usize, f64) {
+    let n = (step / max_step).ceil().max(1.0) as usize;
+    (n, step / n as f64)
+}

@@ -60,6 +60,18 @@ impl Gear {
         }
     }
 
+    /// The gear the interface asks for: the transmission lock before neutral before the
+    /// demanded gear (an out-of-range demand, which the FMI layer refuses, counts as neutral).
+    pub fn requested(lock: bool, neutral: bool, demand: i32) -> Gear {
+        if lock {
+            Gear::Lock
+        } else if neutral {
+            Gear::Neutral
+        } else {
+            Gear::from_demand(demand).unwrap_or(Gear::Neutral)
+        }
+    }
+
     pub fn number(self) -> i32 {
         match self {
             Gear::Reverse => -1,

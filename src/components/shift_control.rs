@@ -298,6 +298,19 @@ impl ShiftControl {
         }
     }
 
+    /// End phase: the off-going element open, the oncoming one ramps to the hold current.
+    /// Returns whether the shift is over.
+    fn end_phase(&mut self, tr: &Transition, o: usize, n: usize, cal: &ShiftCalibration) -> bool {
+        self.currents[o] = 0.0;
+        self.currents[n] = ramp(
+            tr.start_current[n],
+            cal.hold_current,
+            tr.phase_time,
+            cal.end_time,
+        );
+        tr.phase_time >= cal.end_time
+    }
+
     fn upshift(&mut self, tr: &mut Transition, fb: &Feedback, cal: &ShiftCalibration) -> bool {
         let (off, on) = (
             tr.offgoing.expect("off-going"),
@@ -344,16 +357,7 @@ impl ShiftControl {
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
             }
-            Phase::End | Phase::None => {
-                self.currents[o] = 0.0;
-                self.currents[n] = ramp(
-                    tr.start_current[n],
-                    cal.hold_current,
-                    tr.phase_time,
-                    cal.end_time,
-                );
-                return tr.phase_time >= cal.end_time;
-            }
+            Phase::End | Phase::None => return self.end_phase(tr, o, n, cal),
         }
         false
     }
@@ -400,16 +404,7 @@ impl ShiftControl {
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
             }
-            Phase::End | Phase::None => {
-                self.currents[o] = 0.0;
-                self.currents[n] = ramp(
-                    tr.start_current[n],
-                    cal.hold_current,
-                    tr.phase_time,
-                    cal.end_time,
-                );
-                return tr.phase_time >= cal.end_time;
-            }
+            Phase::End | Phase::None => return self.end_phase(tr, o, n, cal),
         }
         false
     }

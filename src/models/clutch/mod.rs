@@ -151,8 +151,7 @@ impl Model for Clutch {
         Self::check_inputs(values)?;
         let current = values.real(vars::SOLENOID_CURRENT);
         let torque = Self::inputs(values);
-        let substeps = (step / self.max_step).ceil().max(1.0) as usize;
-        let h = step / substeps as f64;
+        let (substeps, h) = crate::model::substeps(step, self.max_step);
         for k in 0..substeps {
             let was_locked = self.locked();
             self.clutch.step(&self.params, current, h);

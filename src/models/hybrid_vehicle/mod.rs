@@ -116,13 +116,11 @@ pub struct HybridVehicle {
 }
 
 fn demanded_gear(values: &Values) -> Gear {
-    if values.boolean(vars::TRANSMISSION_LOCK) {
-        Gear::Lock
-    } else if values.boolean(vars::NEUTRAL) {
-        Gear::Neutral
-    } else {
-        Gear::from_demand(values.integer(vars::GEAR_DEMAND)).unwrap_or(Gear::Neutral)
-    }
+    Gear::requested(
+        values.boolean(vars::TRANSMISSION_LOCK),
+        values.boolean(vars::NEUTRAL),
+        values.integer(vars::GEAR_DEMAND),
+    )
 }
 
 fn commanded_currents(values: &Values) -> [f64; 5] {
@@ -670,8 +668,7 @@ impl Model for HybridVehicle {
         log: &mut dyn Log,
     ) -> Result<(), String> {
         Self::check_inputs(values)?;
-        let substeps = (step / self.max_step).ceil().max(1.0) as usize;
-        let h = step / substeps as f64;
+        let (substeps, h) = crate::model::substeps(step, self.max_step);
         for k in 0..substeps {
             self.substep(values, time + (k + 1) as f64 * h, h, log);
         }
