@@ -27,7 +27,12 @@ type BoxError = Box<dyn Error>;
 type Driver = fn(&Fmi2Import, &Options, &mut Report) -> Result<(), BoxError>;
 
 /// The FMUs this benchmark knows how to drive: (model identifier, driver).
-const DRIVERS: &[(&str, Driver)] = &[("Clutch", bench_clutch)];
+const DRIVERS: &[(&str, Driver)] = &[
+    ("Clutch", bench_clutch),
+    ("Gearbox", bench_gearbox),
+    ("HybridVehicle", bench_hybrid),
+    ("HybridController", bench_closed_loop),
+];
 
 /// Target cost of one fmi2DoStep at a 1 ms communication step.
 const TARGET_NS_PER_STEP: f64 = 1000.0;
@@ -568,6 +573,601 @@ fn bench_clutch(import: &Fmi2Import, opts: &Options, report: &mut Report) -> Res
 }
 
 // ---------------------------------------------------------------------------------------------
+// Gearbox
+// ---------------------------------------------------------------------------------------------
+
+/// Target cost of one Gearbox fmi2DoStep at a 1 ms communication step (five wet elements, the
+/// gear-train solver and the pressure control).
+const GEARBOX_TARGET_NS_PER_STEP: f64 = 2000.0;
+
+/// The co-simulation loop of the Python tests (tests/python/test_gearbox_support.py): engine
+/// 0.25 kg·m² at 150 N·m minus the gearbox's torque reduction request, vehicle 150 kg·m²
+/// reflected to the gearbox output with a road load 0.02·ω·|ω|, explicit Euler at H.
+const GB_JE: f64 = 0.25;
+const GB_TE: f64 = 150.0;
+const GB_JV: f64 = 150.0;
+const GB_ROAD: f64 = 0.02;
+/// Start speed of the engine and 1st-gear ratio (spec section 4 closed form, teeth 29/61 and
+/// 28/32/67): the vehicle starts at the synchronous speed.
+const GB_START_SPEED: f64 = 150.0;
+const GB_RATIO_1: f64 = (1.0 + 29.0 / 61.0) * 67.0 / 28.0;
+/// Demanded gears, one change every `GB_SHIFT_INTERVAL` steps from step `GB_SHIFT_INTERVAL / 2`.
+const GB_SEQUENCE: [i32; 11] = [1, 2, 3, 4, 5, 6, 5, 4, 3, 2, 1];
+const GB_SHIFT_INTERVAL: u64 = 2000;
+
+struct GearboxVrs {
+    input_speed: fmi2ValueReference,
+    output_speed: fmi2ValueReference,
+    gear_demand: fmi2ValueReference,
+    /// inputTorque, outputTorque, torqueReductionRequest (read together every step).
+    torques: [fmi2ValueReference; 3],
+    gear: fmi2ValueReference,
+    shift_count: fmi2ValueReference,
+    shift_active: fmi2ValueReference,
+    tie_up: fmi2ValueReference,
+    energy_input: fmi2ValueReference,
+    last_flare: fmi2ValueReference,
+}
+
+impl GearboxVrs {
+    fn new(import: &Fmi2Import) -> Result<Self, BoxError> {
+        Ok(Self {
+            input_speed: vr(import, "inputSpeed")?,
+            output_speed: vr(import, "outputSpeed")?,
+            gear_demand: vr(import, "gearDemand")?,
+            torques: [
+                vr(import, "inputTorque")?,
+                vr(import, "outputTorque")?,
+                vr(import, "torqueReductionRequest")?,
+            ],
+            gear: vr(import, "gear")?,
+            shift_count: vr(import, "shiftCount")?,
+            shift_active: vr(import, "shiftActive")?,
+            tie_up: vr(import, "tieUp")?,
+            energy_input: vr(import, "energy.input")?,
+            last_flare: vr(import, "lastShiftFlare")?,
+        })
+    }
+
+    /// A gearbox in 1st gear (the default demand) with the port speeds consistent with it.
+    fn start(&self, import: &Fmi2Import, name: &str) -> Result<(Cs, Drive), BoxError> {
+        let drive = Drive {
+            we: GB_START_SPEED,
+            wv: GB_START_SPEED / GB_RATIO_1,
+            reduction: 0.0,
+        };
+        let cs = Cs::start(
+            import,
+            name,
+            &[],
+            &[(self.input_speed, drive.we), (self.output_speed, drive.wv)],
+        )?;
+        Ok((cs, drive))
+    }
+
+    fn demand(&self, cs: &mut Cs, gear: i32) -> Result<(), BoxError> {
+        cs.inst.set_integer(&[self.gear_demand], &[gear])?;
+        Ok(())
+    }
+
+    fn get_int(&self, cs: &mut Cs, vr: fmi2ValueReference) -> Result<i32, BoxError> {
+        let mut v = [0];
+        cs.inst.get_integer(&[vr], &mut v)?;
+        Ok(v[0])
+    }
+}
+
+/// Engine and vehicle state of the loop.
+#[derive(Clone, Copy)]
+struct Drive {
+    we: f64,
+    wv: f64,
+    /// torqueReductionRequest read at the last communication point.
+    reduction: f64,
+}
+
+impl Drive {
+    /// One communication step: set the port speeds, doStep (the only timed part), read the
+    /// torques, integrate engine and vehicle. Returns the time spent in doStep.
+    fn step(&mut self, cs: &mut Cs, v: &GearboxVrs) -> Result<Duration, BoxError> {
+        cs.inst
+            .set_real(&[v.input_speed, v.output_speed], &[self.we, self.wv])?;
+        let t0 = Instant::now();
+        cs.step()?;
+        let spent = t0.elapsed();
+        let mut out = [0.0; 3];
+        cs.inst.get_real(&v.torques, &mut out)?;
+        let engine = GB_TE - self.reduction;
+        self.we += H * (engine + out[0]) / GB_JE;
+        self.wv += H * (out[1] - GB_ROAD * self.wv * self.wv.abs()) / GB_JV;
+        self.reduction = out[2];
+        Ok(spent)
+    }
+
+    fn steps(&mut self, cs: &mut Cs, v: &GearboxVrs, n: u64) -> Result<Duration, BoxError> {
+        let mut spent = Duration::ZERO;
+        for _ in 0..n {
+            spent += self.step(cs, v)?;
+        }
+        Ok(spent)
+    }
+}
+
+fn bench_gearbox(import: &Fmi2Import, opts: &Options, report: &mut Report) -> Result<(), BoxError> {
+    const FMU: &str = "Gearbox";
+    let v = GearboxVrs::new(import)?;
+    let per_batch = opts.steps_per_batch();
+
+    // Cost of the two Instant::now() calls around each timed doStep (included in the rows).
+    let timer_ns = {
+        let n = 100_000u32;
+        let t0 = Instant::now();
+        let mut sink = Duration::ZERO;
+        for _ in 0..n {
+            let t = Instant::now();
+            sink += t.elapsed();
+        }
+        std::hint::black_box(sink);
+        t0.elapsed().as_nanos() as f64 / f64::from(n)
+    };
+
+    // --- 3rd gear held under load (closed loop; road load keeps the speeds bounded) ---------
+    let (mut cs, mut drive) = v.start(import, "bench-held")?;
+    v.demand(&mut cs, 3)?;
+    drive.steps(&mut cs, &v, opts.warmup_steps.max(3000))?;
+    if v.get_int(&mut cs, v.gear)? != 3 || cs.get_bool(v.shift_active)? {
+        return Err("Gearbox: not settled in 3rd gear after the warm-up".into());
+    }
+    let row = time_batches(
+        FMU,
+        "doStep, 3rd gear held under load (engine/vehicle loop)",
+        opts.batches,
+        false,
+        || Ok((per_batch, drive.steps(&mut cs, &v, per_batch)?)),
+    )?;
+    let held = (row.mean_ns(), row.median_ns());
+    report.steps.push(row);
+    if v.get_int(&mut cs, v.gear)? != 3 || cs.get_bool(v.tie_up)? {
+        report
+            .notes
+            .push("Gearbox held case left 3rd gear or tied up during timing".to_owned());
+    }
+    report.notes.push(format!(
+        "Gearbox held case ended at engine {:.1} rad/s, vehicle {:.2} rad/s (the road load bounds them)",
+        drive.we, drive.wv
+    ));
+    drop(cs);
+
+    // --- During shifts (every shift of the sequence, replayed from saved states) -----------
+    // One untimed pass saves the state (FMU + engine/vehicle) at each demand change and counts
+    // the steps until shiftActive falls; the timed batches replay those windows.
+    let (mut cs, mut drive) = v.start(import, "bench-shifts")?;
+    let mut windows: Vec<(Saved, Drive, u64)> = Vec::new();
+    drive.steps(&mut cs, &v, GB_SHIFT_INTERVAL / 2)?;
+    for &gear in &GB_SEQUENCE[1..] {
+        v.demand(&mut cs, gear)?;
+        let saved = cs.save()?;
+        let at = drive;
+        let mut n = 0u64;
+        loop {
+            drive.step(&mut cs, &v)?;
+            n += 1;
+            if !cs.get_bool(v.shift_active)? {
+                break;
+            }
+            if n > GB_SHIFT_INTERVAL {
+                return Err(format!("Gearbox: shift to {gear} still active after 2 s").into());
+            }
+        }
+        windows.push((saved, at, n));
+        drive.steps(&mut cs, &v, GB_SHIFT_INTERVAL - n)?;
+    }
+    let window_steps: u64 = windows.iter().map(|w| w.2).sum();
+    let mut next = 0usize;
+    let mut replay = |cs: &mut Cs, n: u64| -> Result<(u64, Duration), BoxError> {
+        let (mut done, mut spent) = (0u64, Duration::ZERO);
+        while done < n {
+            let (saved, at, steps) = &windows[next % windows.len()];
+            next += 1;
+            cs.restore(saved)?; // untimed
+            let mut d = *at;
+            spent += d.steps(cs, &v, *steps)?;
+            done += steps;
+        }
+        Ok((done, spent))
+    };
+    replay(&mut cs, opts.warmup_steps)?;
+    let row = time_batches(
+        FMU,
+        format!(
+            "doStep, during shifts ({} shifts, {window_steps} steps replayed)",
+            windows.len()
+        ),
+        opts.batches,
+        false,
+        || replay(&mut cs, per_batch),
+    )?;
+    let shifting = (row.mean_ns(), row.median_ns());
+    report.steps.push(row);
+    drop(cs);
+
+    // --- The 1-2-3-4-5-6-5-4-3-2-1 sequence (wall time) -------------------------------------
+    let n = GB_SHIFT_INTERVAL * (GB_SEQUENCE.len() as u64 - 1) + GB_SHIFT_INTERVAL / 2;
+    let mut row = ScenarioRow {
+        fmu: FMU,
+        scenario: "shifts 1-2-3-4-5-6-5-4-3-2-1, engine/vehicle loop".to_owned(),
+        sim_time: n as f64 * H,
+        steps: n,
+        runs: Vec::new(),
+        setup: Vec::new(),
+        note: String::new(),
+    };
+    for run in 0..opts.scenario_runs {
+        let t_setup = Instant::now();
+        let (mut cs, mut drive) = v.start(import, "bench-sequence")?;
+        row.setup.push(t_setup.elapsed());
+        let mut tie_up_steps = 0u64;
+        let mut max_flare = 0.0f64;
+        let t_loop = Instant::now();
+        for k in 0..n {
+            if k >= GB_SHIFT_INTERVAL / 2
+                && (k - GB_SHIFT_INTERVAL / 2).is_multiple_of(GB_SHIFT_INTERVAL)
+            {
+                let i = ((k - GB_SHIFT_INTERVAL / 2) / GB_SHIFT_INTERVAL) as usize + 1;
+                v.demand(&mut cs, GB_SEQUENCE[i])?;
+            }
+            drive.step(&mut cs, &v)?;
+            if cs.get_bool(v.tie_up)? {
+                tie_up_steps += 1;
+            }
+            max_flare = max_flare.max(cs.get(v.last_flare)?);
+        }
+        row.runs.push(t_loop.elapsed());
+        if run == 0 {
+            let shifts = v.get_int(&mut cs, v.shift_count)?;
+            let gear = v.get_int(&mut cs, v.gear)?;
+            let energy = cs.get(v.energy_input)?;
+            row.note = format!(
+                "{shifts} shifts completed (expected {}), final gear {gear}, tie-up in \
+                 {tie_up_steps} steps, largest flare {max_flare:.1} rad/s, input work {:.1} kJ, \
+                 final speeds {:.1} / {:.2} rad/s",
+                GB_SEQUENCE.len() - 1,
+                energy * 1e-3,
+                drive.we,
+                drive.wv
+            );
+            if shifts != GB_SEQUENCE.len() as i32 - 1 || gear != 1 || tie_up_steps > 0 {
+                report.notes.push(format!(
+                    "Gearbox shift sequence did not run as expected: {}",
+                    row.note
+                ));
+            }
+        }
+    }
+    report.scenarios.push(row);
+
+    // --- Target ------------------------------------------------------------------------------
+    let verdict = |(mean, median): (f64, f64)| {
+        if mean <= GEARBOX_TARGET_NS_PER_STEP && median <= GEARBOX_TARGET_NS_PER_STEP {
+            "MET"
+        } else {
+            "NOT MET"
+        }
+    };
+    report.notes.push(format!(
+        "Gearbox target ≤ {GEARBOX_TARGET_NS_PER_STEP:.0} ns per doStep: gear held under load mean \
+         {:.1} ns, median {:.1} ns → {}; during shifts mean {:.1} ns, median {:.1} ns → {} \
+         (each timed step includes ~{timer_ns:.0} ns of Instant::now() overhead)",
+        held.0,
+        held.1,
+        verdict(held),
+        shifting.0,
+        shifting.1,
+        verdict(shifting),
+    ));
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// HybridVehicle
+// ---------------------------------------------------------------------------------------------
+
+/// Target cost of one HybridVehicle fmi2DoStep at a 1 ms communication step (the whole
+/// drivetrain and vehicle: one internal step at the default maxInternalStep of 1 ms).
+const HYBRID_TARGET_NS_PER_STEP: f64 = 3000.0;
+
+/// Length of the repeating open-loop drive pattern [s].
+const HYBRID_PERIOD: f64 = 60.0;
+
+/// Simulated time of the HybridVehicle wall-time scenario [s].
+const HYBRID_SCENARIO_TIME: f64 = 1800.0;
+
+/// One phase of the repeating drive: inputs held from `start` (s into the period) to the next.
+struct HybridPhase {
+    start: f64,
+    ice_on: bool,
+    ice_torque: f64,
+    mg_torque: f64,
+    brake_torque: f64,
+    k0_current: f64,
+    gear: i32,
+}
+
+const fn phase(
+    start: f64,
+    ice_on: bool,
+    ice_torque: f64,
+    mg_torque: f64,
+    brake_torque: f64,
+    gear: i32,
+) -> HybridPhase {
+    HybridPhase {
+        start,
+        ice_on,
+        ice_torque,
+        mg_torque,
+        brake_torque,
+        k0_current: 1.0,
+        gear,
+    }
+}
+
+/// Open loop, K0 locked throughout (1 A): held on the brakes; electric launch (MG 150 N·m, the
+/// engine dragged); iceOn: the dragged engine fires, full load 150 N·m + 40 N·m boost with
+/// upshifts 1-2-3-4 at fixed times; cruise in 4th (MG charging 20 N·m); engine off, friction
+/// brakes + regeneration with downshifts; standstill. About 82 km/h top speed; soc drifts by
+/// about -0.35 % per period.
+const HYBRID_PATTERN: &[HybridPhase] = &[
+    phase(0.0, false, 0.0, 0.0, 1000.0, 1),
+    phase(2.0, false, 0.0, 150.0, 0.0, 1),
+    phase(3.0, true, 150.0, 40.0, 0.0, 1),
+    phase(6.0, true, 150.0, 40.0, 0.0, 2),
+    phase(10.0, true, 150.0, 40.0, 0.0, 3),
+    phase(15.0, true, 150.0, 30.0, 0.0, 4),
+    phase(20.0, true, 65.0, -20.0, 0.0, 4),
+    phase(40.0, false, 0.0, -80.0, 2000.0, 4),
+    phase(44.0, false, 0.0, -80.0, 2000.0, 3),
+    phase(47.0, false, 0.0, -80.0, 2000.0, 2),
+    phase(50.0, false, 0.0, -40.0, 2000.0, 1),
+    phase(53.0, false, 0.0, 0.0, 1000.0, 1),
+];
+
+struct HybridVrs {
+    ice_on: fmi2ValueReference,
+    ice_torque: fmi2ValueReference,
+    mg_torque: fmi2ValueReference,
+    brake_torque: fmi2ValueReference,
+    k0_current: fmi2ValueReference,
+    gear_demand: fmi2ValueReference,
+    vehicle_speed: fmi2ValueReference,
+    distance: fmi2ValueReference,
+    ice_speed: fmi2ValueReference,
+    mg_speed_out: fmi2ValueReference,
+    soc: fmi2ValueReference,
+    fuel_mass: fmi2ValueReference,
+    balance_error: fmi2ValueReference,
+    energy_fuel: fmi2ValueReference,
+    gear: fmi2ValueReference,
+    ice_starts: fmi2ValueReference,
+}
+
+impl HybridVrs {
+    fn new(import: &Fmi2Import) -> Result<Self, BoxError> {
+        Ok(Self {
+            ice_on: vr(import, "iceOn")?,
+            ice_torque: vr(import, "iceTorqueRequest")?,
+            mg_torque: vr(import, "mgTorqueRequest")?,
+            brake_torque: vr(import, "brakeTorqueRequest")?,
+            k0_current: vr(import, "k0SolenoidCurrent")?,
+            gear_demand: vr(import, "gearDemand")?,
+            vehicle_speed: vr(import, "vehicleSpeed")?,
+            distance: vr(import, "distance")?,
+            ice_speed: vr(import, "iceSpeed")?,
+            mg_speed_out: vr(import, "mgSpeed")?,
+            soc: vr(import, "soc")?,
+            fuel_mass: vr(import, "fuelMass")?,
+            balance_error: vr(import, "energy.balanceError")?,
+            energy_fuel: vr(import, "energy.fuel")?,
+            gear: vr(import, "gear")?,
+            ice_starts: vr(import, "iceStarts")?,
+        })
+    }
+
+    /// A default-parameter instance at rest with the inputs of the first phase.
+    fn start(&self, import: &Fmi2Import, name: &str) -> Result<Cs, BoxError> {
+        let mut cs = Cs::start(import, name, &[], &[])?;
+        self.apply(&mut cs, &HYBRID_PATTERN[0])?;
+        Ok(cs)
+    }
+
+    fn apply(&self, cs: &mut Cs, p: &HybridPhase) -> Result<(), BoxError> {
+        cs.inst.set_real(
+            &[
+                self.ice_torque,
+                self.mg_torque,
+                self.brake_torque,
+                self.k0_current,
+            ],
+            &[p.ice_torque, p.mg_torque, p.brake_torque, p.k0_current],
+        )?;
+        cs.inst.set_integer(&[self.gear_demand], &[p.gear])?;
+        cs.inst
+            .set_boolean(&[self.ice_on], &[fmi2Boolean::from(p.ice_on)])?;
+        Ok(())
+    }
+
+    fn get_int(&self, cs: &mut Cs, vr: fmi2ValueReference) -> Result<i32, BoxError> {
+        let mut v = [0];
+        cs.inst.get_integer(&[vr], &mut v)?;
+        Ok(v[0])
+    }
+}
+
+/// Steps of one pattern period, and the first step of every phase.
+fn hybrid_phase_steps() -> (u64, Vec<u64>) {
+    let period = (HYBRID_PERIOD / H).round() as u64;
+    let starts = HYBRID_PATTERN
+        .iter()
+        .map(|p| (p.start / H).round() as u64)
+        .collect();
+    (period, starts)
+}
+
+/// The phase at step position `pos` of the period, and the step where the next phase starts.
+fn hybrid_phase_at(pos: u64, period: u64, starts: &[u64]) -> (usize, u64) {
+    let idx = starts.iter().rposition(|&s| s <= pos).unwrap_or(0);
+    let next = starts.get(idx + 1).copied().unwrap_or(period);
+    (idx, next)
+}
+
+fn bench_hybrid(import: &Fmi2Import, opts: &Options, report: &mut Report) -> Result<(), BoxError> {
+    const FMU: &str = "HybridVehicle";
+    let v = HybridVrs::new(import)?;
+    let (period, starts) = hybrid_phase_steps();
+
+    // Runs the pattern for `n` steps from the instance's current step; the inputs of a phase
+    // are set (outside the timed region) when it begins. Returns the time spent in doStep.
+    let run_pattern = |cs: &mut Cs, n: u64| -> Result<Duration, BoxError> {
+        let mut spent = Duration::ZERO;
+        let mut left = n;
+        while left > 0 {
+            let pos = cs.k % period;
+            let (idx, next) = hybrid_phase_at(pos, period, &starts);
+            if pos == starts[idx] {
+                v.apply(cs, &HYBRID_PATTERN[idx])?;
+            }
+            let chunk = (next - pos).min(left);
+            spent += cs.timed_steps(chunk)?;
+            left -= chunk;
+        }
+        Ok(spent)
+    };
+
+    // --- The drive pattern (headline of this model) -----------------------------------------
+    // At least one whole period is timed, so that every phase is in the mean.
+    let total = opts.steps.max(period);
+    let per_batch = total.div_ceil(opts.batches);
+    let mut cs = v.start(import, "bench-hybrid-drive")?;
+    run_pattern(&mut cs, opts.warmup_steps)?;
+    let row = time_batches(
+        FMU,
+        format!(
+            "doStep, scripted drive ({:.0} s pattern: launch, 1-4 with K0 locked, cruise, brake)",
+            HYBRID_PERIOD
+        ),
+        opts.batches,
+        false,
+        || Ok((per_batch, run_pattern(&mut cs, per_batch)?)),
+    )?;
+    let (mean, med) = (row.mean_ns(), row.median_ns());
+    report.steps.push(row);
+    let speed = cs.get(v.vehicle_speed)?;
+    if !(speed.is_finite() && speed.abs() < 100.0) {
+        report.notes.push(format!(
+            "HybridVehicle drive pattern ended at an implausible vehicle speed {speed} m/s"
+        ));
+    }
+    drop(cs);
+    let met = mean <= HYBRID_TARGET_NS_PER_STEP && med <= HYBRID_TARGET_NS_PER_STEP;
+    let verdict = format!(
+        "Target ≤ {HYBRID_TARGET_NS_PER_STEP:.0} ns per doStep (HybridVehicle, scripted drive, h = 1 ms): \
+         mean {mean:.1} ns, median {med:.1} ns → {}",
+        if met { "MET" } else { "NOT MET" }
+    );
+    println!("  {FMU}: {verdict}");
+    report.notes.push(verdict);
+
+    // --- Steady cases (not judged) ----------------------------------------------------------
+    // Standstill on the brakes (K0 locked, engine off): the friction elements stick.
+    let mut cs = v.start(import, "bench-hybrid-rest")?;
+    cs.timed_steps(opts.warmup_steps)?;
+    let row = time_batches(
+        FMU,
+        "doStep, standstill on the brakes (K0 locked, ICE off)",
+        opts.batches,
+        false,
+        || Ok((per_batch, cs.timed_steps(per_batch)?)),
+    )?;
+    report.steps.push(row);
+    drop(cs);
+    // Cruise in 4th: the pattern up to 25 s, then its cruise inputs held.
+    let mut cs = v.start(import, "bench-hybrid-cruise")?;
+    run_pattern(&mut cs, (25.0 / H).round() as u64)?;
+    let row = time_batches(
+        FMU,
+        "doStep, cruise in 4th (K0 locked, ICE 65 N·m, MG -20 N·m)",
+        opts.batches,
+        false,
+        || Ok((per_batch, cs.timed_steps(per_batch)?)),
+    )?;
+    report.steps.push(row);
+    let gear = v.get_int(&mut cs, v.gear)?;
+    if gear != 4 {
+        report.notes.push(format!(
+            "HybridVehicle cruise case ended in gear {gear}, not 4"
+        ));
+    }
+    drop(cs);
+
+    // --- 1800 s of the pattern (wall time) --------------------------------------------------
+    let n = (HYBRID_SCENARIO_TIME / H).round() as u64;
+    let outputs = [v.vehicle_speed, v.ice_speed, v.mg_speed_out, v.soc];
+    let runs = opts.scenario_runs.min(3);
+    let mut row = ScenarioRow {
+        fmu: FMU,
+        scenario: format!(
+            "{}× {HYBRID_PERIOD:.0} s drive pattern, set+step+get",
+            (HYBRID_SCENARIO_TIME / HYBRID_PERIOD).round()
+        ),
+        sim_time: HYBRID_SCENARIO_TIME,
+        steps: n,
+        runs: Vec::new(),
+        setup: Vec::new(),
+        note: String::new(),
+    };
+    for run in 0..runs {
+        let t_setup = Instant::now();
+        let mut cs = v.start(import, "bench-hybrid-1800s")?;
+        row.setup.push(t_setup.elapsed());
+        let soc0 = cs.get(v.soc)?;
+        let mut out = [0.0; 4];
+        let mut top_speed: f64 = 0.0;
+        let t_loop = Instant::now();
+        for k in 0..n {
+            let pos = k % period;
+            let (idx, _) = hybrid_phase_at(pos, period, &starts);
+            if pos == starts[idx] {
+                v.apply(&mut cs, &HYBRID_PATTERN[idx])?;
+            }
+            cs.inst.do_step(k as f64 * H, H, true)?;
+            cs.inst.get_real(&outputs, &mut out)?;
+            top_speed = top_speed.max(out[0]);
+        }
+        row.runs.push(t_loop.elapsed());
+        cs.k = n;
+        if run == 0 {
+            let distance = cs.get(v.distance)?;
+            let fuel = cs.get(v.fuel_mass)?;
+            let balance = cs.get(v.balance_error)?;
+            let fuel_energy = cs.get(v.energy_fuel)?;
+            let starts_count = v.get_int(&mut cs, v.ice_starts)?;
+            row.note = format!(
+                "{:.1} km, top {:.1} km/h, {starts_count} engine starts, fuel {:.3} kg, soc {:.3} → {:.3}, \
+                 balance error {balance:.1} J ({:.1e} of the fuel energy)",
+                distance / 1000.0,
+                top_speed * 3.6,
+                fuel,
+                soc0,
+                out[3],
+                balance.abs() / fuel_energy.max(1.0),
+            );
+        }
+    }
+    report.scenarios.push(row);
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
 // Main
 // ---------------------------------------------------------------------------------------------
 
@@ -798,5 +1398,84 @@ fn main() -> Result<(), BoxError> {
     if !failures.is_empty() {
         return Err(failures.join("; ").into());
     }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// HybridController + HybridVehicle: the closed-loop drive cycle of examples/drive_cycle.rs
+// ---------------------------------------------------------------------------------------------
+
+#[path = "drive_cycle.rs"]
+#[allow(dead_code)]
+mod drive_cycle;
+
+/// Target real-time factor of the closed-loop WLTC run.
+const TARGET_CLOSED_LOOP_RTF: f64 = 1000.0;
+
+/// The closed loop over WLTC class 3b exactly as `cargo xtask run` runs it
+/// ([`drive_cycle::run_closed_loop`]: 10 ms communication step, controller then vehicle, band
+/// analysis, 10 Hz recording), without writing files. Driven by the HybridController FMU; the
+/// vehicle comes from HybridVehicle.fmu next to it.
+fn bench_closed_loop(
+    import: &Fmi2Import,
+    opts: &Options,
+    report: &mut Report,
+) -> Result<(), BoxError> {
+    const FMU: &str = "HybridController";
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let t_import = Instant::now();
+    let vehicle = drive_cycle::import_fmu(&fmu_dir().join("HybridVehicle.fmu"))?;
+    report.imports.push(("HybridVehicle", t_import.elapsed()));
+    let wiring = drive_cycle::Wiring::new(vehicle.model_description(), import.model_description())?;
+    let cycle = drive_cycle::Cycle::load(&root.join("data/cycles/wltc-class3b.csv"))?;
+    let params = drive_cycle::ParameterFile::load(&root.join("data/vehicles/default-suv.json"))?;
+    let step = drive_cycle::DEFAULT_STEP;
+    let run_opts = drive_cycle::RunOptions {
+        step,
+        duration: cycle.end() - cycle.start(),
+        record_interval: Some(drive_cycle::RECORD_INTERVAL),
+        progress: false,
+    };
+    let mut row = ScenarioRow {
+        fmu: FMU,
+        scenario: format!("closed loop + HybridVehicle, WLTC, h = {} ms", step * 1e3),
+        sim_time: run_opts.duration,
+        steps: 0,
+        runs: Vec::new(),
+        setup: Vec::new(),
+        note: String::new(),
+    };
+    for run in 0..opts.scenario_runs.min(3) {
+        let out =
+            drive_cycle::run_closed_loop(&vehicle, import, &wiring, &params, &cycle, &run_opts)?;
+        row.steps = out.steps;
+        row.runs.push(out.loop_wall);
+        row.setup.push(out.setup_wall);
+        if run == 0 {
+            let end = |name: &str| out.vehicle_end.get(name).copied().unwrap_or(f64::NAN);
+            let litres = end("fuelMass") / out.facts.fuel_density * 1000.0;
+            row.note = format!(
+                "{:.2} l/100 km, SOC {:.3} → {:.3}, {:.2} s outside the band, {} shifts, \
+                 {:.0} engine starts",
+                litres / (end("distance") / 1000.0) * 100.0,
+                out.vehicle_start.get("soc").copied().unwrap_or(f64::NAN),
+                end("soc"),
+                out.stats.time_outside_band,
+                out.stats.shifts,
+                end("iceStarts"),
+            );
+        }
+    }
+    let rtf = row.sim_time / median_duration(&row.runs).as_secs_f64();
+    report.notes.push(format!(
+        "closed-loop WLTC (HybridController + HybridVehicle, examples/drive_cycle.rs loop): \
+         median {rtf:.0}× real time → target ≥ {TARGET_CLOSED_LOOP_RTF:.0}× {}",
+        if rtf >= TARGET_CLOSED_LOOP_RTF {
+            "MET"
+        } else {
+            "NOT MET"
+        }
+    ));
+    report.scenarios.push(row);
     Ok(())
 }

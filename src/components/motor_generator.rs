@@ -16,16 +16,24 @@ pub struct MgParams {
 }
 
 impl MgParams {
-    /// Machine torque limit at ω (symmetric for motoring and generating).
+    /// Machine torque limit at ω (symmetric for motoring and generating): constant torque,
+    /// then constant power, fading linearly to zero over the last 5 % below the top speed (a
+    /// limit that jumped to zero there would make a speed-controlled request chatter).
     pub fn torque_limit(&self, omega: f64) -> f64 {
         let w = omega.abs();
-        if w > self.max_speed {
+        if w >= self.max_speed {
             return 0.0;
         }
-        if w * self.max_torque <= self.max_power {
+        let limit = if w * self.max_torque <= self.max_power {
             self.max_torque
         } else {
             self.max_power / w
+        };
+        let fade_start = 0.95 * self.max_speed;
+        if w > fade_start {
+            limit * (self.max_speed - w) / (self.max_speed - fade_start)
+        } else {
+            limit
         }
     }
 
@@ -115,6 +123,7 @@ mod tests {
         assert_eq!(m.torque_limit(100.0), 240.0);
         assert!((m.torque_limit(400.0) - 105.0).abs() < 1e-9);
         assert_eq!(m.torque_limit(800.0), 0.0);
+        assert!((m.torque_limit(0.975 * 733.0) - 0.5 * 42000.0 / (0.975 * 733.0)).abs() < 1e-9);
     }
 
     #[test]

@@ -620,8 +620,14 @@ impl Model for HybridVehicle {
         let mut weights = vec![1e-6; n];
         guess[b.wheel] = values.real(vars::vehicle::SPEED_START) / model.vehicle.wheel_radius;
         weights[b.ring] = 1e-3;
+        // With K0 open the engine side can stand still whatever the vehicle does.
+        let pinned: &[usize] = if locked[e.k0] {
+            &[b.wheel]
+        } else {
+            &[b.wheel, b.ring]
+        };
         model.state.omega =
-            operators::consistent_speeds(&model.net, &locked, &guess, &weights, &[b.wheel]);
+            operators::consistent_speeds(&model.net, &locked, &guess, &weights, pinned);
         // The engine turns with the DMF secondary (no spring wind-up at the start).
         model.state.omega[b.engine] = model.state.omega[b.ring];
         model.prepare_network_inputs(values);
