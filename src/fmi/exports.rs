@@ -23,13 +23,47 @@ struct ComponentBox {
 const COMPONENT_MAGIC: u64 = 0x5054_464d_5549_4e53; // "PTFMUINS"
 const FREED_MAGIC: u64 = 0xdead_dead_dead_dead;
 
+/// Where the last panic on this thread happened, as "file:line" in a fixed buffer (a plain
+/// `Copy` value: no thread-local destructor, so the library can still be unloaded).
+#[derive(Clone, Copy)]
+struct PanicLocation {
+    text: [u8; 160],
+    len: usize,
+}
+
+thread_local! {
+    static LAST_PANIC: std::cell::Cell<Option<PanicLocation>> = const { std::cell::Cell::new(None) };
+}
+
+/// Replaces the default panic output on stderr (the host's, not ours) by a note of the
+/// location, which `guarded` adds to the message it sends through the host's logger.
+/// The hook belongs to this library's copy of the Rust runtime only.
+fn install_panic_hook() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            if let Some(l) = info.location() {
+                let s = format!("{}:{}", l.file(), l.line());
+                let mut text = [0u8; 160];
+                let len = s.len().min(text.len());
+                text[..len].copy_from_slice(&s.as_bytes()[..len]);
+                LAST_PANIC.with(|c| c.set(Some(PanicLocation { text, len })));
+            }
+        }));
+    });
+}
+
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
+    let what = if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = payload.downcast_ref::<String>() {
         s.clone()
     } else {
         "unknown panic".to_string()
+    };
+    match LAST_PANIC.with(|c| c.take()) {
+        Some(l) => format!("{what} (at {})", String::from_utf8_lossy(&l.text[..l.len])),
+        None => what,
     }
 }
 
@@ -146,6 +180,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    install_panic_hook();
     let result = catch_unwind(|| {
         if functions.is_null() {
             eprintln!("powertrain-fmu: fmi2Instantiate: the callback functions pointer is NULL");
