@@ -107,6 +107,8 @@ pub fn dist() -> Result<Vec<PathBuf>> {
         write_fmu(&root, m, &library, &path)?;
         written.push(path);
     }
+    // The closed loop (HybridController + HybridVehicle) as an SSP, from the FMUs just written.
+    written.extend(crate::ssp::write_system(&models, &out_dir)?);
     Ok(written)
 }
 

@@ -9,7 +9,9 @@ mod doc;
 mod elf;
 mod libclang;
 mod model;
+mod run;
 mod sha256;
+mod ssp;
 mod test;
 mod util;
 mod venv;
@@ -21,7 +23,12 @@ usage: cargo xtask <command> [options]
 
 commands:
   dist            build the cdylib (release) and write target/fmu/<modelName>.fmu
-                  for every modelDescription/*.xml
+                  for every modelDescription/*.xml, and the SSP target/fmu/HybridVehicleSystem.ssp
+  run [--cycle wltc|nedc|PATH] [--params PATH] [--out DIR] [--quick]
+                  dist, then the closed-loop drive cycle (examples/drive_cycle.rs, release):
+                  out/<cycle>/run.csv, summary.json and run.png (tools/plot_run.py)
+                  defaults: WLTC class 3b, data/vehicles/default-suv.json, out/<cycle>
+                  --quick  only the first 180 s of the cycle (out/<cycle>-quick)
   test [--quick]  the whole test suite: environment check, Python venv, cargo fmt,
                   cargo clippy, dist, cargo test, pytest
                   --quick  skip cargo fmt and cargo clippy
@@ -51,6 +58,14 @@ fn main() -> ExitCode {
         ("bench", ["inprocess"]) => bench::bench(bench::Which::InProcess),
         ("bench", ["fmpy"]) => bench::bench(bench::Which::Fmpy),
         ("venv", []) => venv::ensure().map(|_| ()),
+        ("run", args) => match run::parse(args) {
+            Ok(opts) => run::run(&opts),
+            Err(message) => {
+                eprintln!("error: {message}\n");
+                eprint!("{USAGE}");
+                return ExitCode::from(2);
+            }
+        },
         ("dist" | "test" | "bench" | "venv", extra) => {
             eprintln!(
                 "error: unexpected argument(s) for `{command}`: {}\n",

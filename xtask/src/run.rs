@@ -1,0 +1,169 @@
+//! `cargo xtask run`: the drive-cycle run. Python venv (for the plot), dist, then the release
+//! build of examples/drive_cycle.rs runs the closed loop (HybridController + HybridVehicle
+//! FMUs) over the cycle and writes `<out>/run.csv` and `<out>/summary.json`;
+//! tools/plot_run.py draws `<out>/run.png`.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::util::{self, rel, Result};
+use crate::{dist, venv};
+
+pub struct Options {
+    /// `wltc`, `nedc` or a path to a `time_s,speed_kmh` CSV.
+    pub cycle: String,
+    pub params: Option<PathBuf>,
+    pub out: Option<PathBuf>,
+    /// Only the first [`QUICK_SECONDS`] of the cycle.
+    pub quick: bool,
+}
+
+/// Simulated time of `--quick`: the first three minutes (the start of WLTC's low phase).
+pub const QUICK_SECONDS: f64 = 180.0;
+
+/// Parses `[--cycle wltc|nedc|PATH] [--params PATH] [--out DIR] [--quick]`.
+pub fn parse(args: &[&str]) -> std::result::Result<Options, String> {
+    let mut opts = Options {
+        cycle: "wltc".to_owned(),
+        params: None,
+        out: None,
+        quick: false,
+    };
+    let mut it = args.iter();
+    while let Some(&arg) = it.next() {
+        let mut value = || {
+            it.next()
+                .map(|s| (*s).to_owned())
+                .ok_or_else(|| format!("{arg} needs a value"))
+        };
+        match arg {
+            "--cycle" => opts.cycle = value()?,
+            "--params" => opts.params = Some(value()?.into()),
+            "--out" => opts.out = Some(value()?.into()),
+            "--quick" => opts.quick = true,
+            other => return Err(format!("unexpected argument `{other}` for `run`")),
+        }
+    }
+    Ok(opts)
+}
+
+/// A path as given on the command line: relative to the directory cargo xtask was started in.
+fn from_cwd(path: &Path) -> PathBuf {
+    if path.is_absolute() {
+        path.to_owned()
+    } else {
+        std::env::current_dir()
+            .map(|d| d.join(path))
+            .unwrap_or_else(|_| path.to_owned())
+    }
+}
+
+pub fn run(opts: &Options) -> Result<()> {
+    let root = util::project_root();
+    let (cycle_path, cycle_name) = match opts.cycle.as_str() {
+        "wltc" => (root.join("data/cycles/wltc-class3b.csv"), "wltc".to_owned()),
+        "nedc" => (root.join("data/cycles/nedc.csv"), "nedc".to_owned()),
+        path => {
+            let p = from_cwd(Path::new(path));
+            let stem = p
+                .file_stem()
+                .map_or_else(|| "cycle".to_owned(), |s| s.to_string_lossy().into_owned());
+            (p, stem)
+        }
+    };
+    if !cycle_path.is_file() {
+        return Err(format!(
+            "cycle {} not found (give wltc, nedc or the path of a time_s,speed_kmh CSV)",
+            cycle_path.display()
+        ));
+    }
+    let params = opts
+        .params
+        .as_deref()
+        .map_or_else(|| root.join("data/vehicles/default-suv.json"), from_cwd);
+    if !params.is_file() {
+        return Err(format!("parameter file {} not found", params.display()));
+    }
+    let out = opts.out.as_deref().map_or_else(
+        || {
+            let dir = if opts.quick {
+                format!("{cycle_name}-quick")
+            } else {
+                cycle_name.clone()
+            };
+            root.join("out").join(dir)
+        },
+        from_cwd,
+    );
+    let csv = out.join("run.csv");
+    let summary = out.join("summary.json");
+    let png = out.join("run.png");
+
+    util::header("Python venv (for the plot)");
+    let python = venv::ensure()?;
+
+    util::header("dist");
+    dist::dist()?;
+
+    util::header("drive cycle (cargo run --release --example drive_cycle)");
+    let mut cmd = util::cargo();
+    cmd.args([
+        "run",
+        "--release",
+        "-p",
+        "powertrain-fmu",
+        "--example",
+        "drive_cycle",
+        "--",
+    ]);
+    cmd.arg("--cycle")
+        .arg(&cycle_path)
+        .arg("--params")
+        .arg(&params)
+        .arg("--out")
+        .arg(&out)
+        .arg("--vehicle")
+        .arg(util::fmu_dir().join("HybridVehicle.fmu"))
+        .arg("--controller")
+        .arg(util::fmu_dir().join("HybridController.fmu"));
+    if opts.quick {
+        cmd.arg("--duration").arg(QUICK_SECONDS.to_string());
+    }
+    util::run(&mut cmd)?;
+
+    util::header("plot (tools/plot_run.py)");
+    util::run(
+        Command::new(&python)
+            .current_dir(&root)
+            .arg("tools/plot_run.py")
+            .arg(&csv)
+            .arg(&png)
+            .arg("--cycle-name")
+            .arg(&cycle_name),
+    )?;
+
+    println!();
+    println!(
+        "drive cycle {cycle_name}{}:",
+        if opts.quick { " (quick)" } else { "" }
+    );
+    println!("  time series  {}", rel(&csv));
+    println!("  summary      {}", rel(&summary));
+    println!("  plot         {}", rel(&png));
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_options() {
+        let o = parse(&["--cycle", "nedc", "--quick", "--out", "x"]).expect("parses");
+        assert_eq!(o.cycle, "nedc");
+        assert!(o.quick);
+        assert_eq!(o.out.as_deref(), Some(Path::new("x")));
+        assert!(parse(&["--cycle"]).is_err());
+        assert!(parse(&["--bogus"]).is_err());
+    }
+}
