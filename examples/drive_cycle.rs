@@ -73,6 +73,8 @@ pub const RECORD_INTERVAL: f64 = 0.1;
 pub const BAND_SPEED_KMH: f64 = 2.0;
 /// ... allowing ±1 s of time shift.
 pub const BAND_TIME_S: f64 = 1.0;
+/// Share of the engine's torque limit that counts as full load in a geared-neutral launch.
+const GEARED_NEUTRAL_SHARE: f64 = 0.8;
 /// Torque margin (N·m) within which an actuator counts as at its limit.
 pub const LIMIT_MARGIN: f64 = 1.0;
 /// `hcu.mode` value of an engine start.
@@ -939,6 +941,7 @@ struct Probes {
     ice_torque_max: Slot,
     mg_torque: Slot,
     mg_torque_max: Slot,
+    k0_locked: Slot,
     mg_speed: Slot,
     battery_power: Slot,
     acceleration: Option<Slot>,
@@ -961,6 +964,7 @@ impl Probes {
             ice_torque_max: need("iceTorqueMax")?,
             mg_torque: need("mgTorque")?,
             mg_torque_max: need("mgTorqueMax")?,
+            k0_locked: need("k0Locked")?,
             mg_speed: need("mgSpeed")?,
             battery_power: need("batteryPower")?,
             acceleration: vehicle_out.slot("vehicleAcceleration"),
@@ -1005,8 +1009,18 @@ impl<'a> Analyzer<'a> {
             self.stats.max_error_time = t;
         }
 
-        let power_limit = veh.get(p.ice_torque) >= veh.get(p.ice_torque_max) - LIMIT_MARGIN
-            && veh.get(p.mg_torque) >= veh.get(p.mg_torque_max) - LIMIT_MARGIN;
+        // At the limit: with K0 closed, engine and MG both at full torque; with K0 open
+        // (geared-neutral launch) the engine reacts the MG torque on the ring, so the drive is
+        // bound once the engine is near full load (the controller keeps some headroom to hold
+        // the engine speed: GEARED_NEUTRAL_SHARE of its limit counts as full).
+        let ice = veh.get(p.ice_torque);
+        let ice_max = veh.get(p.ice_torque_max);
+        let mg_at_max = veh.get(p.mg_torque) >= veh.get(p.mg_torque_max) - LIMIT_MARGIN;
+        let power_limit = if veh.get(p.k0_locked) > 0.5 {
+            ice >= ice_max - LIMIT_MARGIN && mg_at_max
+        } else {
+            ice_max > 0.0 && ice >= GEARED_NEUTRAL_SHARE * ice_max - LIMIT_MARGIN
+        };
         if power_limit {
             self.last_power_limit = t;
         }
@@ -1315,7 +1329,7 @@ fn round_to(x: f64, decimals: i32) -> f64 {
 /// * Band: at time t the vehicle speed must lie within [min target over [t − 1 s, t + 1 s]
 ///   − 2 km/h, max target over [t − 1 s, t + 1 s] + 2 km/h], checked at every communication
 ///   point. Each stretch outside gets a reason: "power limit" (below the band, with
-///   iceTorque ≥ iceTorqueMax − 1 N·m and mgTorque ≥ mgTorqueMax − 1 N·m at some point from 1 s
+///   iceTorque ≥ iceTorqueMax − 1 N·m and mgTorque ≥ mgTorqueMax − 1 N·m (or K0 open: geared neutral, where the engine bounds the MG) at some point from 1 s
 ///   before the stretch to its end), else "engine start" (`hcu.mode` = 1 in that window), else
 ///   "tracking".
 /// * Shifts: changes of the vehicle output `gear` from one driving gear (≠ 0) to another

@@ -217,122 +217,125 @@
       <Real unit="1" min="0.0" max="1.0" start="0.2"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="tcu.minimumGearTime" valueReference="36" description="Shortest time in a gear before another shift (no hunting)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="60.0" start="1.5"/>
+    <ScalarVariable name="tcu.loadPeakDecayTime" valueReference="36" description="The upshift check uses the recent peak of the filtered load, which falls by 1 in this time (a pulsing pedal holds the gear)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="600.0" start="5.0"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="hcu.socTarget" valueReference="37" description="State of charge the charge-sustaining strategy keeps" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="0.6"/>
+    <ScalarVariable name="tcu.minimumGearTime" valueReference="37" description="Shortest time in a gear before another shift (no hunting)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="60.0" start="1.5"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="hcu.socGain" valueReference="38" description="Load-point shift: MG generating torque per unit state-of-charge deficit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="100000.0" start="2000.0"/>
+    <ScalarVariable name="hcu.socTarget" valueReference="38" description="State of charge the charge-sustaining strategy keeps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.6"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="hcu.regenReserve" valueReference="39" description="Share of the kinetic energy kept free in the battery for regenerative braking: the state-of-charge target falls by this share of the kinetic energy over the battery energy" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="0.5"/>
+    <ScalarVariable name="hcu.socGain" valueReference="39" description="Load-point shift: MG generating torque per unit state-of-charge deficit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="100000.0" start="2000.0"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="hcu.batteryEnergy" valueReference="40" description="Battery energy between empty and full, for the regeneration reserve (6.5 Ah at 270 V)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" min="1.0" max="10000000000.0" start="6300000.0"/>
+    <ScalarVariable name="hcu.regenReserve" valueReference="40" description="Share of the kinetic energy kept free in the battery for regenerative braking: the state-of-charge target falls by this share of the kinetic energy over the battery energy" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="hcu.electricSocThreshold" valueReference="41" description="Electric driving (engine off, dragged in fuel cut) is allowed above this state of charge" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="0.58"/>
+    <ScalarVariable name="hcu.batteryEnergy" valueReference="41" description="Battery energy between empty and full, for the regeneration reserve (6.5 Ah at 270 V)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" min="1.0" max="10000000000.0" start="6300000.0"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="hcu.electricPowerLimit" valueReference="42" description="Electric driving is used up to this wheel power" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0.0" max="1000000.0" start="12000.0"/>
+    <ScalarVariable name="hcu.electricSocThreshold" valueReference="42" description="Electric driving (engine off, dragged in fuel cut) is allowed above this state of charge" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.58"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="hcu.electricSpeedLimit" valueReference="43" description="Electric driving is used up to this vehicle speed (60 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" min="0.0" max="100.0" start="16.7"/>
+    <ScalarVariable name="hcu.electricPowerLimit" valueReference="43" description="Electric driving is used up to this wheel power" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0.0" max="1000000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="hcu.crankTorque" valueReference="44" description="MG torque magnitude that cranks the engine through the transmission lock" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="1000.0" start="100.0"/>
+    <ScalarVariable name="hcu.electricSpeedLimit" valueReference="44" description="Electric driving is used up to this vehicle speed (60 km/h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="0.0" max="100.0" start="16.7"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="hcu.launchIceSpeed" valueReference="45" description="Engine speed held during the geared-neutral launch (1000 rpm)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" min="10.0" max="1000.0" start="104.7"/>
+    <ScalarVariable name="hcu.crankTorque" valueReference="45" description="MG torque magnitude that cranks the engine through the transmission lock" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000.0" start="100.0"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="hcu.iceSpeedGain" valueReference="46" description="Engine speed control gain during the geared-neutral launch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0.0" max="10000.0" start="2.0"/>
+    <ScalarVariable name="hcu.launchIceSpeed" valueReference="46" description="Engine speed held during the geared-neutral launch (1000 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="10.0" max="1000.0" start="104.7"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="hcu.k0CloseSlip" valueReference="47" description="K0 closes when MG and engine speeds differ by less than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="1000.0" start="8.0"/>
+    <ScalarVariable name="hcu.iceSpeedGain" valueReference="47" description="Engine speed control gain during the geared-neutral launch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10000.0" start="2.0"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="hcu.k0OpenSpeed" valueReference="48" description="K0 opens when the gearbox input falls below this speed in 1st gear (900 rpm)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="1000.0" start="94.2"/>
+    <ScalarVariable name="hcu.k0CloseSlip" valueReference="48" description="K0 closes when MG and engine speeds differ by less than this" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="1000.0" start="8.0"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="hcu.k0Current" valueReference="49" description="K0 solenoid current when closed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
+    <ScalarVariable name="hcu.k0OpenSpeed" valueReference="49" description="K0 opens when the gearbox input falls below this speed in 1st gear (900 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="1000.0" start="94.2"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="hcu.brakeHoldTorque" valueReference="50" description="Friction-brake torque that holds the vehicle at standstill" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="100000.0" start="3000.0"/>
+    <ScalarVariable name="hcu.k0Current" valueReference="50" description="K0 solenoid current when closed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="hcu.regenSpeedMin" valueReference="51" description="Below this vehicle speed braking is left to the friction brakes" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" min="0.0" max="50.0" start="1.5"/>
+    <ScalarVariable name="hcu.brakeHoldTorque" valueReference="51" description="Friction-brake torque that holds the vehicle at standstill" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="100000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="hcu.stopSpeed" valueReference="52" description="Below this speed with a standstill target the vehicle counts as stopped" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" min="0.0" max="5.0" start="0.3"/>
+    <ScalarVariable name="hcu.regenSpeedMin" valueReference="52" description="Below this vehicle speed braking is left to the friction brakes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="0.0" max="50.0" start="1.5"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="iceOn" valueReference="53" description="Engine enable (to HybridVehicle.iceOn)" causality="output" variability="discrete" initial="calculated">
-      <Boolean />
+    <ScalarVariable name="hcu.stopSpeed" valueReference="53" description="Below this speed with a standstill target the vehicle counts as stopped" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="0.0" max="5.0" start="0.3"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="iceTorqueRequest" valueReference="54" description="Engine torque request (to HybridVehicle.iceTorqueRequest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="iceOn" valueReference="54" description="Engine enable (to HybridVehicle.iceOn)" causality="output" variability="discrete" initial="calculated">
+      <Boolean />
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="mgTorqueRequest" valueReference="55" description="MG torque request (to HybridVehicle.mgTorqueRequest)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="iceTorqueRequest" valueReference="55" description="Engine torque request (to HybridVehicle.iceTorqueRequest)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="brakeTorqueRequest" valueReference="56" description="Friction-brake torque request (to HybridVehicle.brakeTorqueRequest)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mgTorqueRequest" valueReference="56" description="MG torque request (to HybridVehicle.mgTorqueRequest)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="k0SolenoidCurrent" valueReference="57" description="K0 solenoid current (to HybridVehicle.k0SolenoidCurrent)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="A"/>
+    <ScalarVariable name="brakeTorqueRequest" valueReference="57" description="Friction-brake torque request (to HybridVehicle.brakeTorqueRequest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="gearDemand" valueReference="58" description="Demanded gear (to HybridVehicle.gearDemand)" causality="output" variability="discrete" initial="calculated">
-      <Integer />
+    <ScalarVariable name="k0SolenoidCurrent" valueReference="58" description="K0 solenoid current (to HybridVehicle.k0SolenoidCurrent)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="transmissionLock" valueReference="59" description="Transmission lock for the engine start (to HybridVehicle.transmissionLock)" causality="output" variability="discrete" initial="calculated">
-      <Boolean />
+    <ScalarVariable name="gearDemand" valueReference="59" description="Demanded gear (to HybridVehicle.gearDemand)" causality="output" variability="discrete" initial="calculated">
+      <Integer />
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="neutral" valueReference="60" description="Gearbox neutral (to HybridVehicle.neutral)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="transmissionLock" valueReference="60" description="Transmission lock for the engine start (to HybridVehicle.transmissionLock)" causality="output" variability="discrete" initial="calculated">
       <Boolean />
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="hcu.mode" valueReference="61" description="Operating mode: 0 stopped, 1 engine start, 2 geared-neutral launch, 3 hybrid, 4 electric, 5 stopping" causality="output" variability="discrete" initial="calculated">
-      <Integer />
+    <ScalarVariable name="neutral" valueReference="61" description="Gearbox neutral (to HybridVehicle.neutral)" causality="output" variability="discrete" initial="calculated">
+      <Boolean />
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="driver.wheelTorqueDemand" valueReference="62" description="Wheel torque the driver asks for (feed-forward plus feedback)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="hcu.mode" valueReference="62" description="Operating mode: 0 stopped, 1 engine start, 2 geared-neutral launch, 3 hybrid, 4 electric, 5 stopping" causality="output" variability="discrete" initial="calculated">
+      <Integer />
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="driver.speedError" valueReference="63" description="Target minus vehicle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driver.wheelTorqueDemand" valueReference="63" description="Wheel torque the driver asks for (feed-forward plus feedback)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="driver.speedError" valueReference="64" description="Target minus vehicle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
@@ -343,19 +346,20 @@
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53"/>
     </InitialUnknowns>
   </ModelStructure>
 

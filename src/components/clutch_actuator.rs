@@ -146,6 +146,19 @@ impl Actuator {
         let a = params.piston_area;
         let s0 = params.stroke(v0);
         let friction = params.seal_friction / a;
+        // At rest in balance (within the seal friction band where the piston can move; exactly
+        // where it cannot): nothing flows. This is the common case of an engaged or an empty
+        // element, and the same answer the segment search below gives.
+        let band = if v0 > params.v_piston_start() && v0 < params.v_max() {
+            friction
+        } else {
+            0.0
+        };
+        let imbalance = params.static_pressure(v0) - p_applied;
+        if imbalance.abs() <= band {
+            self.chamber_pressure = p_applied;
+            return;
+        }
         // Flow balance without seal friction: F(v) = (v − v0)/(h·G) + p(v) + k·ṡ/A − p_applied.
         let continuous = |v: f64| {
             (v - v0) / hg

@@ -69,6 +69,7 @@ pub struct Ice {
     pub net_torque: f64,
     idle_integral: f64,
     pub starts: i32,
+    decay: super::valve::Decay,
 }
 
 /// What happened in a step.
@@ -131,7 +132,7 @@ impl Ice {
         } else {
             self.idle_integral = 0.0;
         }
-        let decay = (-h / p.time_constant).exp();
+        let decay = self.decay.factor(h, p.time_constant);
         self.net_torque = target + (self.net_torque - target) * decay;
         event
     }

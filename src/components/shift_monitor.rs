@@ -22,6 +22,7 @@ pub struct ShiftMonitor {
     ratios: (f64, f64),
     pub last: ShiftQuality,
     pub count: i32,
+    decay: super::valve::Decay,
 }
 
 impl ShiftMonitor {
@@ -49,7 +50,7 @@ impl ShiftMonitor {
         friction_work: f64,
     ) {
         let previous = self.filtered_torque;
-        self.filtered_torque += (output_torque - previous) * (1.0 - (-h / tau).exp());
+        self.filtered_torque += (output_torque - previous) * (1.0 - self.decay.factor(h, tau));
         if let Some(q) = self.running.as_mut() {
             q.duration += h;
             q.energy += friction_work;

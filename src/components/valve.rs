@@ -17,6 +17,29 @@ pub struct ValveParams {
 pub struct Valve {
     /// Applied (valve output) pressure [Pa].
     pub pressure: f64,
+    decay: Decay,
+}
+
+/// exp(−h/τ) remembered for the last (h, τ): the steps of a run mostly have one length, and
+/// the exponential would otherwise dominate a clutch's step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Decay {
+    h: f64,
+    tau: f64,
+    value: f64,
+}
+
+impl Decay {
+    pub fn factor(&mut self, h: f64, tau: f64) -> f64 {
+        if h != self.h || tau != self.tau {
+            *self = Decay {
+                h,
+                tau,
+                value: (-h / tau).exp(),
+            };
+        }
+        self.value
+    }
 }
 
 impl Valve {
@@ -24,6 +47,7 @@ impl Valve {
     pub fn steady(params: &ValveParams, current: f64) -> Self {
         Valve {
             pressure: params.characteristic.eval(current),
+            decay: Decay::default(),
         }
     }
 
@@ -33,7 +57,7 @@ impl Valve {
         if params.time_constant <= 0.0 {
             self.pressure = target;
         } else {
-            let decay = (-h / params.time_constant).exp();
+            let decay = self.decay.factor(h, params.time_constant);
             self.pressure = target + (self.pressure - target) * decay;
         }
     }
@@ -49,7 +73,10 @@ mod tests {
             characteristic: Table1D::new(vec![0.0, 1.0], vec![0.0, 1e6], "t").unwrap(),
             time_constant: 0.01,
         };
-        let mut v = Valve { pressure: 0.0 };
+        let mut v = Valve {
+            pressure: 0.0,
+            decay: Decay::default(),
+        };
         for _ in 0..10 {
             v.step(&p, 1.0, 0.001);
         }

@@ -18,6 +18,19 @@ pub struct Operators {
     pub r: DMatrix<f64>,
     /// n × n: momentum-conserving projection of speeds onto the constraint set.
     pub q: DMatrix<f64>,
+    /// `p` and `r` row by row, contiguous, for the products of every step.
+    pub p_rows: Vec<f64>,
+    pub r_rows: Vec<f64>,
+}
+
+fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+    let mut v = Vec::with_capacity(m.nrows() * m.ncols());
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            v.push(m[(i, j)]);
+        }
+    }
+    v
 }
 
 fn add_node(row: &mut [f64], node: Node, c: f64) {
@@ -164,5 +177,12 @@ pub fn compute(net: &Network, locked: &[bool], h: f64) -> Operators {
         let q = DMatrix::identity(n, n) - &minv * g.transpose() * gmg_pinv * &g;
         (r, q)
     };
-    Operators { p, r, q }
+    let (p_rows, r_rows) = (row_major(&p), row_major(&r));
+    Operators {
+        p,
+        r,
+        q,
+        p_rows,
+        r_rows,
+    }
 }

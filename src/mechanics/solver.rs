@@ -24,6 +24,7 @@ use super::operators::{self, Operators};
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FrictionMode {
@@ -94,11 +95,18 @@ pub struct StepResult {
 /// results do not depend on whether an operator came from the cache.
 #[derive(Debug, Default)]
 pub struct Workspace {
-    cache: HashMap<(u64, u64), Operators>,
+    /// Operators by (mask of locked elements, step length bits), and the last one used.
+    index: HashMap<(u64, u64), usize, BuildHasherDefault<KeyHasher>>,
+    cache: Vec<Operators>,
+    last: Option<((u64, u64), usize)>,
+    /// Row of each locked element's reaction in `lambda` (usize::MAX when not locked).
+    row_of: Vec<usize>,
     f: Vec<f64>,
     a: Vec<f64>,
     lambda: Vec<f64>,
     omega0: Vec<f64>,
+    /// Numerical zero of slip speeds for the current speeds (set by `solve`).
+    eps: f64,
 }
 
 /// A clone starts with an empty cache: the cache is only a cache, and copying its matrices
@@ -110,6 +118,24 @@ impl Clone for Workspace {
 }
 
 const MAX_CACHE: usize = 512;
+
+/// A fast hasher for the cache keys (the default SipHash costs more than a step's products).
+#[derive(Debug, Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.write_u64(u64::from(*b));
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
 
 impl Workspace {
     fn operators(&mut self, net: &Network, mode: &[FrictionMode], h: f64) -> &Operators {
@@ -126,14 +152,26 @@ impl Workspace {
             h.to_bits()
         };
         let key = (mask, h_key);
-        if !self.cache.contains_key(&key) {
-            if self.cache.len() >= MAX_CACHE {
-                self.cache.clear();
+        if let Some((k, i)) = self.last {
+            if k == key {
+                return &self.cache[i];
             }
-            let locked: Vec<bool> = mode.iter().map(|m| *m == FrictionMode::Locked).collect();
-            self.cache.insert(key, operators::compute(net, &locked, h));
         }
-        &self.cache[&key]
+        let i = match self.index.get(&key) {
+            Some(&i) => i,
+            None => {
+                if self.cache.len() >= MAX_CACHE {
+                    self.cache.clear();
+                    self.index.clear();
+                }
+                let locked: Vec<bool> = mode.iter().map(|m| *m == FrictionMode::Locked).collect();
+                self.cache.push(operators::compute(net, &locked, h));
+                self.index.insert(key, self.cache.len() - 1);
+                self.cache.len() - 1
+            }
+        };
+        self.last = Some((key, i));
+        &self.cache[i]
     }
 }
 
@@ -208,7 +246,6 @@ pub fn step(
     result: &mut StepResult,
 ) {
     let nf = net.frictions.len();
-    let nc = net.couplings.len();
     result.reset(net);
     ws.f.resize(net.body_count(), 0.0);
     ws.a.resize(net.body_count(), 0.0);
@@ -220,7 +257,10 @@ pub fn step(
         if remaining <= 0.0 {
             break;
         }
-        if !determine_modes(net, state, inputs, remaining, ws, result) {
+        // The couplings' implicit terms always assume the full sub-step h, also for the rest of
+        // a sub-step after an event: one set of operators per mode set (no recomputation at
+        // every event), and accelerations, event times and work stay consistent.
+        if !determine_modes(net, state, inputs, h, ws, result) {
             result.unresolved = true;
         }
         // Earliest lock-up within the remaining time.
@@ -242,17 +282,10 @@ pub fn step(
             }
         }
         let dt = match event {
-            Some((_, t)) => {
-                // Couplings make the accelerations depend on the step length: solve again for
-                // the shortened interval (a no-op without couplings).
-                if nc > 0 {
-                    solve(net, state, inputs, t, ws, result);
-                }
-                t
-            }
+            Some((_, t)) => t,
             None => remaining,
         };
-        advance(net, state, inputs, dt, ws, result);
+        advance(net, state, inputs, dt, h, ws, result);
         if let Some((k, _)) = event {
             // The slip of k has reached zero: lock it, removing round-off from the speeds.
             state.mode[k] = FrictionMode::Locked;
@@ -306,8 +339,12 @@ impl StepResult {
             (&mut self.constraint_reaction, net.constraints.len()),
             (&mut self.acceleration, n),
         ] {
-            v.clear();
-            v.resize(len, 0.0);
+            if v.len() == len {
+                v.fill(0.0);
+            } else {
+                v.clear();
+                v.resize(len, 0.0);
+            }
         }
         self.lock_events = 0;
         self.unresolved = false;
@@ -368,12 +405,24 @@ fn solve(
     let mut lambda = std::mem::take(&mut ws.lambda);
     applied_torques(net, state, inputs, h, &mut f);
     let ops = ws.operators(net, &state.mode, h);
-    for (i, ai) in a.iter_mut().enumerate().take(n) {
-        *ai = f.iter().enumerate().map(|(j, fj)| ops.p[(i, j)] * fj).sum();
+    for (ai, row) in a.iter_mut().zip(ops.p_rows.chunks_exact(n)) {
+        *ai = row.iter().zip(&f).map(|(x, y)| x * y).sum();
     }
     lambda.resize(ops.r.nrows(), 0.0);
-    for (i, l) in lambda.iter_mut().enumerate() {
-        *l = f.iter().enumerate().map(|(j, fj)| ops.r[(i, j)] * fj).sum();
+    for (l, row) in lambda.iter_mut().zip(ops.r_rows.chunks_exact(n)) {
+        *l = row.iter().zip(&f).map(|(x, y)| x * y).sum();
+    }
+    ws.eps = slip_epsilon(&state.omega);
+    // Rows of the reactions: the permanent constraints, then the locked elements in order.
+    ws.row_of.clear();
+    let mut next = net.constraints.len();
+    for m in &state.mode {
+        if *m == FrictionMode::Locked {
+            ws.row_of.push(next);
+            next += 1;
+        } else {
+            ws.row_of.push(usize::MAX);
+        }
     }
     ws.f = f;
     ws.a = a;
@@ -390,18 +439,13 @@ fn element_torque(
 ) -> f64 {
     match state.mode[k] {
         FrictionMode::Locked => {
-            // Rows: the permanent constraints, then the locked elements in order.
-            let before = state.mode[..k]
-                .iter()
-                .filter(|m| **m == FrictionMode::Locked)
-                .count();
-            0.0 - ws.lambda[net.constraints.len() + before] // (0.0 − x: no negative zero)
+            0.0 - ws.lambda[ws.row_of[k]] // (0.0 − x: no negative zero)
         }
         FrictionMode::Slipping => {
             let e = &net.frictions[k];
             let w = speed(e.a, &state.omega, inputs.driven_speed)
                 - speed(e.b, &state.omega, inputs.driven_speed);
-            let s = if w.abs() > slip_epsilon(&state.omega) {
+            let s = if w.abs() > ws.eps {
                 w.signum()
             } else {
                 state.direction[k]
@@ -504,11 +548,13 @@ fn determine_modes(
 }
 
 /// Moves the state forward by dt with the current accelerations, accounting work.
+/// `h` is the step length the operators (and so the implicit coupling torques) assume.
 fn advance(
     net: &Network,
     state: &mut NetworkState,
     inputs: &StepInputs,
     dt: f64,
+    h: f64,
     ws: &mut Workspace,
     result: &mut StepResult,
 ) {
@@ -542,8 +588,9 @@ fn advance(
         let w0 = speed(c.a, &omega0, d) - speed(c.b, &omega0, d);
         let w1 = speed(c.a, &state.omega, d) - speed(c.b, &state.omega, d);
         // Linearly implicit: the torque over the interval is the one at its end.
+        // The torque the accelerations were computed with: k·(φ + h·w1) + c·w1.
+        let t = c.stiffness * (state.twist[k] + h * w1) + c.damping * w1;
         let phi1 = state.twist[k] + dt * w1;
-        let t = c.stiffness * phi1 + c.damping * w1;
         state.twist[k] = phi1;
         result.coupling_torque[k] = t;
         result.coupling_work[k] += t * 0.5 * (w0 + w1) * dt;

@@ -23,6 +23,10 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Share of the engine's torque limit the geared-neutral launch may load it with (the rest
+/// is headroom for holding its speed).
+const LAUNCH_REACTION_SHARE: f64 = 0.85;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
     Stopped = 0,
@@ -127,6 +131,10 @@ impl Hcu {
             }
             Mode::Launch if stopped => Mode::Stopped,
             Mode::Launch if i.k0_locked => Mode::Hybrid,
+            // The engine stalled: crank it again at standstill; when moving, close K0 and let
+            // the vehicle turn it up to its firing speed.
+            Mode::Launch if !i.ice_running && i.vehicle_speed < p.stop_speed => Mode::Starting,
+            Mode::Launch if !i.ice_running => Mode::Hybrid,
             Mode::Hybrid | Mode::Electric
                 if i.gear <= 1 && i.ice_speed < p.k0_open_speed && i.wheel_torque <= 0.0 =>
             {
@@ -174,9 +182,19 @@ impl Hcu {
             Mode::Launch => {
                 c.ice_on = true;
                 let t_carrier = t_in.max(0.0);
-                c.mg_torque = (t_carrier / (1.0 + p.z)).clamp(i.mg_torque_min, i.mg_torque_max);
+                // The engine must carry the reaction z·T_MG on the ring and still hold its
+                // speed: the MG torque is limited to what the engine can react, with margin
+                // for the speed control, and falls away if the engine speed sags.
+                let sag = (p.launch_ice_speed - i.ice_speed).max(0.0);
+                let reactable = (LAUNCH_REACTION_SHARE * i.ice_torque_max - p.ice_speed_gain * sag)
+                    .max(0.0)
+                    / p.z;
+                c.mg_torque = (t_carrier / (1.0 + p.z))
+                    .min(reactable)
+                    .clamp(i.mg_torque_min, i.mg_torque_max);
                 let reaction = p.z * c.mg_torque;
-                c.ice_torque = reaction + p.ice_speed_gain * (p.launch_ice_speed - i.ice_speed);
+                c.ice_torque = (reaction + p.ice_speed_gain * (p.launch_ice_speed - i.ice_speed))
+                    .min(i.ice_torque_max);
                 c.brake_torque = if i.wheel_torque < 0.0 {
                     -i.wheel_torque
                 } else {
@@ -214,7 +232,8 @@ impl Hcu {
                             ice = 0.0;
                         }
                         c.mg_torque = mg.clamp(i.mg_torque_min, i.mg_torque_max);
-                        c.ice_torque = (ice + (mg - c.mg_torque) - i.torque_reduction).max(0.0);
+                        c.ice_torque = (ice + (mg - c.mg_torque) - i.torque_reduction)
+                            .clamp(0.0, i.ice_torque_max);
                     }
                 } else {
                     // Braking: recover with the MG, the friction brakes take the rest.

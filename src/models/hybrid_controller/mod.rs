@@ -158,6 +158,7 @@ impl Model for HybridController {
             minimum_gear_time: r(vars::tcu::MINIMUM_GEAR_TIME),
             load_filter_time: r(vars::tcu::LOAD_FILTER_TIME),
             load_hysteresis: r(vars::tcu::LOAD_HYSTERESIS),
+            load_peak_decay_time: r(vars::tcu::LOAD_PEAK_DECAY_TIME),
         };
         if tcu_params.downshift_low >= tcu_params.upshift_low
             || tcu_params.downshift_high >= tcu_params.upshift_high

@@ -13,6 +13,7 @@ pub struct TcuParams {
     pub minimum_gear_time: f64,
     pub load_filter_time: f64,
     pub load_hysteresis: f64,
+    pub load_peak_decay_time: f64,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -20,6 +21,7 @@ pub struct Tcu {
     pub gear: i32,
     time_in_gear: f64,
     filtered_load: f64,
+    peak_load: f64,
 }
 
 impl Tcu {
@@ -28,6 +30,7 @@ impl Tcu {
             gear: 1,
             time_in_gear: 0.0,
             filtered_load: 0.0,
+            peak_load: 0.0,
         }
     }
 
@@ -62,6 +65,7 @@ impl Tcu {
         } else {
             load - self.filtered_load
         };
+        self.peak_load = (self.peak_load - h / p.load_peak_decay_time).max(self.filtered_load);
         if shifting || self.time_in_gear < p.minimum_gear_time {
             return self.gear;
         }
@@ -72,9 +76,13 @@ impl Tcu {
         let n = Self::input_speed(p, self.gear, wheel, final_drive);
         if self.gear < 6 && n > up {
             // Only if the next gear keeps the input clear of the downshift line, even at a
-            // somewhat higher load (hysteresis in speed and in load).
+            // somewhat higher load than the recent peak (hysteresis in speed and in load).
             let next = Self::input_speed(p, self.gear + 1, wheel, final_drive);
-            let guard = line(p.downshift_low, p.downshift_high, load + p.load_hysteresis);
+            let guard = line(
+                p.downshift_low,
+                p.downshift_high,
+                self.peak_load + p.load_hysteresis,
+            );
             if next > guard * 1.1 {
                 self.force(self.gear + 1);
             }
@@ -105,6 +113,7 @@ mod tests {
             minimum_gear_time: 1.5,
             load_filter_time: 1.0,
             load_hysteresis: 0.2,
+            load_peak_decay_time: 5.0,
         }
     }
 

@@ -113,6 +113,11 @@ pub struct HybridVehicle {
     result: StepResult,
     #[serde(skip)]
     ws: Workspace,
+    /// Scratch copies of the speeds and friction modes at the start of a sub-step.
+    #[serde(skip)]
+    omega0: Vec<f64>,
+    #[serde(skip)]
+    modes_before: Vec<FrictionMode>,
 }
 
 fn demanded_gear(values: &Values) -> Gear {
@@ -228,7 +233,9 @@ impl HybridVehicle {
     }
 
     fn substep(&mut self, values: &Values, t_end: f64, h: f64, log: &mut dyn Log) {
-        let omega0 = self.state.omega.clone();
+        let mut omega0 = std::mem::take(&mut self.omega0);
+        omega0.clear();
+        omega0.extend_from_slice(&self.state.omega);
         // Engine.
         let w_eng = omega0[self.b.engine];
         let event = self.ice.step(
@@ -295,7 +302,9 @@ impl HybridVehicle {
             log,
         );
         self.prepare_network_inputs(values);
-        let modes_before = self.state.mode.clone();
+        let mut modes_before = std::mem::take(&mut self.modes_before);
+        modes_before.clear();
+        modes_before.extend_from_slice(&self.state.mode);
         let inputs = StepInputs {
             torque: &self.torque,
             driven_speed: &[],
@@ -338,6 +347,8 @@ impl HybridVehicle {
             log,
         );
         self.account(h, gearbox_friction, &omega0);
+        self.omega0 = omega0;
+        self.modes_before = modes_before;
     }
 
     /// Energy accounts and the battery, after a network step from speeds `omega0`.
@@ -610,6 +621,8 @@ impl Model for HybridVehicle {
             energies: Energies::default(),
             result: StepResult::default(),
             ws: Workspace::default(),
+            omega0: Vec::new(),
+            modes_before: Vec::new(),
         };
         // Speeds consistent with the engaged gear and K0, the vehicle at its start speed and
         // the engine at rest.
