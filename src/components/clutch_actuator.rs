@@ -159,6 +159,19 @@ impl Actuator {
             self.chamber_pressure = p_applied;
             return;
         }
+        // Only the lines fill or drain (the piston stays at rest below the pressure that
+        // moves it): the residual is linear there, solved directly. This is the common case of
+        // a released element draining.
+        let c = params.clearance_volume;
+        if c > 0.0 && v0 <= c && p_applied <= params.spring_preload / a {
+            let k = params.spring_preload / a / c;
+            let v = (v0 / hg + p_applied) / (1.0 / hg + k);
+            if v <= c {
+                self.volume = v;
+                self.chamber_pressure = p_applied - (v - v0) / hg;
+                return;
+            }
+        }
         // Flow balance without seal friction: F(v) = (v − v0)/(h·G) + p(v) + k·ṡ/A − p_applied.
         let continuous = |v: f64| {
             (v - v0) / hg
@@ -173,26 +186,60 @@ impl Actuator {
         let jump = v0.clamp(params.v_piston_start(), v_max);
         let mut points = [0.0, params.v_piston_start(), params.v_action(), v_max, jump];
         points.sort_by(|x, y| x.total_cmp(y));
-        let mut v_new = v_max; // No root below the end stop: the stop takes the excess.
-        for w in points.windows(2) {
-            let (lo, hi) = (w[0], w[1]);
-            if hi <= lo {
-                continue;
-            }
+        // Seal friction on the open segment (lo, hi): the sign of the stroke change there.
+        let sigma = |lo: f64, hi: f64| {
             let ds = params.stroke(0.5 * (lo + hi)) - s0;
-            let sigma = if ds == 0.0 { 0.0 } else { ds.signum() };
-            let f_lo = continuous(lo) + friction * sigma;
-            let f_hi = continuous(hi) + friction * sigma;
-            if f_lo >= 0.0 {
-                // F jumps over zero at lo: held there (by friction, or empty at zero volume).
-                v_new = lo;
-                break;
+            if ds == 0.0 {
+                0.0
+            } else {
+                ds.signum()
             }
-            if f_hi >= 0.0 {
-                v_new = lo + (hi - lo) * (-f_lo) / (f_hi - f_lo);
-                break;
+        };
+        let at = points.iter().rposition(|&p| p == jump).unwrap_or(0);
+        let left = points[..at].iter().rev().copied().find(|&p| p < jump);
+        let right = points[at + 1..].iter().copied().find(|&p| p > jump);
+        let f_jump = continuous(jump);
+        let f_left = left.map_or(f64::NEG_INFINITY, |lo| f_jump + friction * sigma(lo, jump));
+        let f_right = right.map_or(f64::INFINITY, |hi| f_jump + friction * sigma(jump, hi));
+        // F is non-decreasing: the root lies at the jump, to its right, or to its left, and
+        // usually in the adjacent segment.
+        let v_new = if f_left <= 0.0 && f_right >= 0.0 {
+            jump
+        } else if f_right < 0.0 {
+            let mut v_new = v_max; // No root below the end stop: the stop takes the excess.
+            let (mut lo, mut f_lo) = (jump, f_right);
+            for &hi in points[at + 1..].iter().filter(|&&p| p > jump) {
+                if hi <= lo {
+                    continue;
+                }
+                let sg = sigma(lo, hi);
+                let f_hi = continuous(hi) + friction * sg;
+                if f_hi >= 0.0 {
+                    v_new = lo + (hi - lo) * (-f_lo) / (f_hi - f_lo);
+                    break;
+                }
+                lo = hi;
+                f_lo = f_hi;
             }
-        }
+            v_new
+        } else {
+            let mut v_new = 0.0; // Empty: nothing left to drain.
+            let (mut hi, mut f_hi) = (jump, f_left);
+            for &lo in points[..at].iter().rev().filter(|&&p| p < jump) {
+                if lo >= hi {
+                    continue;
+                }
+                let sg = sigma(lo, hi);
+                let f_lo = continuous(lo) + friction * sg;
+                if f_lo <= 0.0 {
+                    v_new = lo + (hi - lo) * (-f_lo) / (f_hi - f_lo);
+                    break;
+                }
+                hi = lo;
+                f_hi = f_lo;
+            }
+            v_new
+        };
         self.volume = v_new;
         self.chamber_pressure = p_applied - (v_new - v0) / hg;
     }
