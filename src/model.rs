@@ -4,7 +4,7 @@
 //! its physics, and writes its outputs back. It knows nothing of C, value references or the FMI
 //! state machine; the FMI layer knows nothing of physics.
 
-use crate::variables::{ModelInfo, Values};
+use crate::variables::{ModelInfo, RealVar, Values};
 use serde::{de::DeserializeOwned, Serialize};
 
 /// Log categories a model may write to (a subset of those declared in every model
@@ -84,4 +84,24 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
 pub fn substeps(step: f64, max_step: f64) -> (usize, f64) {
     let n = (step / max_step).ceil().max(1.0) as usize;
     (n, step / n as f64)
+}
+
+/// Runs `substep(t_end, h)` for each internal sub-step of a communication step from `time`.
+pub fn for_each_substep(time: f64, step: f64, max_step: f64, mut substep: impl FnMut(f64, f64)) {
+    let (n, h) = substeps(step, max_step);
+    for k in 0..n {
+        substep(time + (k + 1) as f64 * h, h);
+    }
+}
+
+/// Checks that the named Real inputs are finite. The FMI layer refuses non-finite values
+/// already; this keeps a model safe when it is driven directly (tests, benchmarks).
+pub fn check_finite(values: &Values, inputs: &[(&str, RealVar)]) -> Result<(), String> {
+    for (name, var) in inputs {
+        let x = values.real(*var);
+        if !x.is_finite() {
+            return Err(format!("{name} = {x} is not finite"));
+        }
+    }
+    Ok(())
 }

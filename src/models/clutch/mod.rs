@@ -39,15 +39,13 @@ impl Clutch {
     }
 
     fn check_inputs(values: &Values) -> Result<(), String> {
-        for (name, v) in [
-            ("inputTorque", values.real(vars::INPUT_TORQUE)),
-            ("loadTorque", values.real(vars::LOAD_TORQUE)),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{name} = {v} is not finite"));
-            }
-        }
-        Ok(())
+        crate::model::check_finite(
+            values,
+            &[
+                ("inputTorque", vars::INPUT_TORQUE),
+                ("loadTorque", vars::LOAD_TORQUE),
+            ],
+        )
     }
 
     fn locked(&self) -> bool {
@@ -151,8 +149,8 @@ impl Model for Clutch {
         Self::check_inputs(values)?;
         let current = values.real(vars::SOLENOID_CURRENT);
         let torque = Self::inputs(values);
-        let (substeps, h) = crate::model::substeps(step, self.max_step);
-        for k in 0..substeps {
+        let max_step = self.max_step;
+        crate::model::for_each_substep(time, step, max_step, |t, h| {
             let was_locked = self.locked();
             self.clutch.step(&self.params, current, h);
             let capacity = [self.clutch.capacity(&self.params)];
@@ -174,7 +172,6 @@ impl Model for Clutch {
             );
             self.dissipated += self.result.friction_work[CLUTCH];
             if self.locked() != was_locked {
-                let t = time + (k + 1) as f64 * h;
                 if self.locked() {
                     log_event!(
                         log,
@@ -188,7 +185,7 @@ impl Model for Clutch {
                     );
                 }
             }
-        }
+        });
         self.write_outputs(values);
         Ok(())
     }

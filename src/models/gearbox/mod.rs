@@ -96,16 +96,13 @@ type Capacities = ([f64; 5], [f64; 5]);
 
 impl Gearbox {
     fn check_inputs(values: &Values) -> Result<(), String> {
-        for (name, v) in [
-            ("inputSpeed", vars::INPUT_SPEED),
-            ("outputSpeed", vars::OUTPUT_SPEED),
-        ] {
-            let x = values.real(v);
-            if !x.is_finite() {
-                return Err(format!("{name} = {x} is not finite"));
-            }
-        }
-        Ok(())
+        crate::model::check_finite(
+            values,
+            &[
+                ("inputSpeed", vars::INPUT_SPEED),
+                ("outputSpeed", vars::OUTPUT_SPEED),
+            ],
+        )
     }
 
     fn capacities(&self) -> Capacities {
@@ -347,10 +344,10 @@ impl Model for Gearbox {
         log: &mut dyn Log,
     ) -> Result<(), String> {
         Self::check_inputs(values)?;
-        let (substeps, h) = crate::model::substeps(step, self.max_step);
-        for k in 0..substeps {
-            self.substep(values, time + (k + 1) as f64 * h, h, log);
-        }
+        let max_step = self.max_step;
+        crate::model::for_each_substep(time, step, max_step, |t_end, h| {
+            self.substep(values, t_end, h, log)
+        });
         self.write_outputs(values);
         Ok(())
     }

@@ -46,22 +46,19 @@ impl HybridController {
     }
 
     fn check_inputs(values: &Values) -> Result<(), String> {
-        for (name, v) in [
-            ("targetSpeed", vars::TARGET_SPEED),
-            ("vehicleSpeed", vars::VEHICLE_SPEED),
-            ("iceSpeed", vars::ICE_SPEED),
-            ("mgSpeed", vars::MG_SPEED),
-            ("iceTorqueMax", vars::ICE_TORQUE_MAX),
-            ("mgTorqueMax", vars::MG_TORQUE_MAX),
-            ("mgTorqueMin", vars::MG_TORQUE_MIN),
-            ("torqueReductionRequest", vars::TORQUE_REDUCTION_REQUEST),
-        ] {
-            let x = values.real(v);
-            if !x.is_finite() {
-                return Err(format!("{name} = {x} is not finite"));
-            }
-        }
-        Ok(())
+        crate::model::check_finite(
+            values,
+            &[
+                ("targetSpeed", vars::TARGET_SPEED),
+                ("vehicleSpeed", vars::VEHICLE_SPEED),
+                ("iceSpeed", vars::ICE_SPEED),
+                ("mgSpeed", vars::MG_SPEED),
+                ("iceTorqueMax", vars::ICE_TORQUE_MAX),
+                ("mgTorqueMax", vars::MG_TORQUE_MAX),
+                ("mgTorqueMin", vars::MG_TORQUE_MIN),
+                ("torqueReductionRequest", vars::TORQUE_REDUCTION_REQUEST),
+            ],
+        )
     }
 
     fn control(&mut self, values: &Values, h: f64, log: &mut dyn Log) -> hcu::Commands {

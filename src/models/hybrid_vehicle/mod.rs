@@ -148,17 +148,14 @@ fn body(n: Node) -> usize {
 
 impl HybridVehicle {
     fn check_inputs(values: &Values) -> Result<(), String> {
-        for (name, v) in [
-            ("iceTorqueRequest", vars::ICE_TORQUE_REQUEST),
-            ("mgTorqueRequest", vars::MG_TORQUE_REQUEST),
-            ("brakeTorqueRequest", vars::BRAKE_TORQUE_REQUEST),
-        ] {
-            let x = values.real(v);
-            if !x.is_finite() {
-                return Err(format!("{name} = {x} is not finite"));
-            }
-        }
-        Ok(())
+        crate::model::check_finite(
+            values,
+            &[
+                ("iceTorqueRequest", vars::ICE_TORQUE_REQUEST),
+                ("mgTorqueRequest", vars::MG_TORQUE_REQUEST),
+                ("brakeTorqueRequest", vars::BRAKE_TORQUE_REQUEST),
+            ],
+        )
     }
 
     fn vehicle_speed(&self) -> f64 {
@@ -687,10 +684,10 @@ impl Model for HybridVehicle {
         log: &mut dyn Log,
     ) -> Result<(), String> {
         Self::check_inputs(values)?;
-        let (substeps, h) = crate::model::substeps(step, self.max_step);
-        for k in 0..substeps {
-            self.substep(values, time + (k + 1) as f64 * h, h, log);
-        }
+        let max_step = self.max_step;
+        crate::model::for_each_substep(time, step, max_step, |t_end, h| {
+            self.substep(values, t_end, h, log)
+        });
         self.write_outputs(values);
         Ok(())
     }
