@@ -1797,7 +1797,33 @@ fn run_main() -> Result<(), BoxError> {
     Ok(())
 }
 
+/// Prints the FMUs' warnings and errors (the fmi crate forwards the FMI logger to `log`).
+struct StderrLog;
+
+impl log::Log for StderrLog {
+    fn enabled(&self, metadata: &log::Metadata) -> bool {
+        metadata.level() <= log::Level::Warn
+    }
+    fn log(&self, record: &log::Record) {
+        if self.enabled(record.metadata()) {
+            eprintln!(
+                "[{}] {}: {}",
+                record.level(),
+                record.target(),
+                record.args()
+            );
+        }
+    }
+    fn flush(&self) {}
+}
+
+static STDERR_LOG: StderrLog = StderrLog;
+
+#[allow(dead_code)] // main of the example; the benchmark includes this file as a module
 fn main() -> std::process::ExitCode {
+    if log::set_logger(&STDERR_LOG).is_ok() {
+        log::set_max_level(log::LevelFilter::Warn);
+    }
     match run_main() {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
