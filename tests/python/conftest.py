@@ -79,21 +79,30 @@ def project_root() -> Path:
     return PROJECT_ROOT
 
 
-@pytest.fixture(scope="session")
-def clutch_fmu() -> Path:
-    return require_fmu("Clutch")
+def model_fixtures(model: str, prefix: str):
+    """Session fixtures `<prefix>_fmu` (the packaged FMU), `<prefix>_md` (its model
+    description) and `<prefix>_unzipdir` (the FMU extracted once) for one model. Bind the
+    returned triple at module level, e.g. `gearbox_fmu, gearbox_md, gearbox_unzipdir =
+    model_fixtures("Gearbox", "gearbox")`."""
+
+    @pytest.fixture(scope="session", name=f"{prefix}_fmu")
+    def fmu() -> Path:
+        return require_fmu(model)
+
+    @pytest.fixture(scope="session", name=f"{prefix}_md")
+    def md(request):
+        return read_model_description(str(request.getfixturevalue(f"{prefix}_fmu")))
+
+    @pytest.fixture(scope="session", name=f"{prefix}_unzipdir")
+    def unzipdir(request, tmp_path_factory) -> Path:
+        target = tmp_path_factory.mktemp(f"{model}_unzipped")
+        fmpy.extract(str(request.getfixturevalue(f"{prefix}_fmu")), unzipdir=str(target))
+        return target
+
+    return fmu, md, unzipdir
 
 
-@pytest.fixture(scope="session")
-def clutch_md(clutch_fmu):
-    return read_model_description(str(clutch_fmu))
-
-
-@pytest.fixture(scope="session")
-def clutch_unzipdir(clutch_fmu, tmp_path_factory) -> Path:
-    target = tmp_path_factory.mktemp("Clutch_unzipped")
-    fmpy.extract(str(clutch_fmu), unzipdir=str(target))
-    return target
+clutch_fmu, clutch_md, clutch_unzipdir = model_fixtures("Clutch", "clutch")
 
 
 def vr_map(md) -> dict[str, int]:

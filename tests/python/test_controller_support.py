@@ -24,14 +24,11 @@ Modes (hcu.mode): 0 stopped, 1 engine start, 2 geared-neutral launch, 3 hybrid, 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import pytest
 
-import fmpy
-from fmpy import read_model_description
 
-from conftest import FmuInstance, format_log, require_fmu
+from conftest import FmuInstance, format_log, model_fixtures
 from test_hybrid_support import HybridLoop, parameter_values
 
 STOPPED, STARTING, LAUNCH, HYBRID, ELECTRIC, STOPPING = range(6)
@@ -54,21 +51,7 @@ CATEGORIES = ["logEvents", "logStatusWarning", "logStatusError", "logStatusFatal
 # Fixtures
 
 
-@pytest.fixture(scope="session")
-def controller_fmu() -> Path:
-    return require_fmu("HybridController")
-
-
-@pytest.fixture(scope="session")
-def controller_md(controller_fmu):
-    return read_model_description(str(controller_fmu))
-
-
-@pytest.fixture(scope="session")
-def controller_unzipdir(controller_fmu, tmp_path_factory) -> Path:
-    target = tmp_path_factory.mktemp("HybridController_unzipped")
-    fmpy.extract(str(controller_fmu), unzipdir=str(target))
-    return target
+controller_fmu, controller_md, controller_unzipdir = model_fixtures("HybridController", "controller")
 
 
 @pytest.fixture

@@ -1,13 +1,10 @@
-"""Static checks of the packaged HybridController FMU: fmpy's validation, the packaged
-description against modelDescription/HybridController.xml, and the interface contract with the
-HybridVehicle FMU (doc.html): every controller output that is not a diagnostic (names starting
+"""Static checks of the packaged HybridController FMU (beyond test_fmu_validate.py): the
+interface contract with the HybridVehicle FMU (doc.html): every controller output that is not a diagnostic (names starting
 with `hcu.` or `driver.`) is a HybridVehicle input of the same name, type and unit, and every
 controller input except targetSpeed is a HybridVehicle output of the same name, type and unit."""
 
 from __future__ import annotations
 
-from fmpy import read_model_description
-from fmpy.validation import validate_fmu
 
 from test_controller_support import controller_fmu, controller_md  # noqa: F401 (fixtures)
 from test_hybrid_support import hybrid_fmu, hybrid_md  # noqa: F401 (fixtures)
@@ -17,26 +14,6 @@ DIAGNOSTIC_PREFIXES = ("hcu.", "driver.")
 
 def by_name(md) -> dict:
     return {v.name: v for v in md.modelVariables}
-
-
-def test_validate_fmu_reports_no_problem(controller_fmu):
-    problems = validate_fmu(str(controller_fmu))
-    assert problems == [], "fmpy.validation.validate_fmu found problems:\n" + "\n".join(problems)
-
-
-def test_packaged_description_matches_source(controller_fmu, project_root):
-    """The XML inside the FMU is the reviewed modelDescription/HybridController.xml."""
-    packaged = read_model_description(str(controller_fmu))
-    source = read_model_description(str(project_root / "modelDescription" / "HybridController.xml"))
-    assert packaged.guid == source.guid, f"GUID {packaged.guid} differs from the source {source.guid}"
-
-    def rows(md):
-        return [(v.name, v.valueReference, v.type, v.causality, v.variability, v.initial, v.unit,
-                 v.start, v.min, v.max) for v in md.modelVariables]
-
-    assert rows(packaged) == rows(source), (
-        "the packaged variables differ from modelDescription/HybridController.xml: run `cargo xtask dist`"
-    )
 
 
 def test_outputs_drive_vehicle_inputs(controller_md, hybrid_md):

@@ -26,37 +26,20 @@ from __future__ import annotations
 
 import math
 from ctypes import c_double, c_int, c_uint
-from pathlib import Path
 from typing import Callable
 
 import numpy as np
 import pytest
 
-import fmpy
-from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-from conftest import FmuInstance, raw_call, require_fmu
+from conftest import FmuInstance, model_fixtures, raw_call
 
 # --------------------------------------------------------------------------------------------
 # Fixtures
 
 
-@pytest.fixture(scope="session")
-def gearbox_fmu() -> Path:
-    return require_fmu("Gearbox")
-
-
-@pytest.fixture(scope="session")
-def gearbox_md(gearbox_fmu):
-    return read_model_description(str(gearbox_fmu))
-
-
-@pytest.fixture(scope="session")
-def gearbox_unzipdir(gearbox_fmu, tmp_path_factory) -> Path:
-    target = tmp_path_factory.mktemp("Gearbox_unzipped")
-    fmpy.extract(str(gearbox_fmu), unzipdir=str(target))
-    return target
+gearbox_fmu, gearbox_md, gearbox_unzipdir = model_fixtures("Gearbox", "gearbox")
 
 
 @pytest.fixture

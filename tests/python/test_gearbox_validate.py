@@ -1,75 +1,7 @@
-"""Static checks of the packaged Gearbox FMU: fmpy's validation, and the completeness of the
-model description (descriptions, units) that users of the FMU rely on."""
-
-import zipfile
-
-import fmpy
-from fmpy import read_model_description
-from fmpy.validation import validate_fmu
+"""The Gearbox FMU's interface with its units (the checks every FMU passes are in
+test_fmu_validate.py)."""
 
 from test_gearbox_support import ELEMENTS, gearbox_fmu, gearbox_md  # noqa: F401 (fixtures)
-
-# Types for which no unit applies: Booleans, and Integers (gear numbers, states, counts, teeth).
-UNITLESS_TYPES = {"Boolean", "Integer"}
-
-
-def test_validate_fmu_reports_no_problem(gearbox_fmu):
-    # fmpy 0.3.32's validate_fmu(filename) validates against the schema, checks the variable
-    # names (structured convention) and the ModelStructure.
-    problems = validate_fmu(str(gearbox_fmu))
-    assert problems == [], "fmpy.validation.validate_fmu found problems:\n" + "\n".join(problems)
-
-
-def test_read_model_description_with_all_checks(gearbox_fmu):
-    # Same checks raised directly (validate_fmu turns unexpected exceptions into text).
-    md = read_model_description(
-        str(gearbox_fmu), validate=True, validate_variable_names=True, validate_model_structure=True
-    )
-    assert md.fmiVersion == "2.0", f"fmiVersion is {md.fmiVersion!r}, expected '2.0'"
-    assert md.coSimulation is not None, "the FMU must offer Co-Simulation"
-    assert md.coSimulation.modelIdentifier == "Gearbox"
-
-
-def test_archive_layout(gearbox_fmu):
-    with zipfile.ZipFile(gearbox_fmu) as zf:
-        names = zf.namelist()
-    assert "modelDescription.xml" in names, f"no modelDescription.xml at the archive root: {names}"
-    assert "binaries/linux64/Gearbox.so" in names, f"no binaries/linux64/Gearbox.so in {names}"
-    assert "linux64" in fmpy.supported_platforms(str(gearbox_fmu))
-
-
-def test_packaged_description_matches_source(gearbox_fmu, project_root):
-    packaged = read_model_description(str(gearbox_fmu))
-    source = read_model_description(str(project_root / "modelDescription" / "Gearbox.xml"))
-    assert packaged.guid == source.guid, f"GUID {packaged.guid} differs from the source {source.guid}"
-
-    def rows(md):
-        return [
-            (v.name, v.valueReference, v.type, v.causality, v.variability, v.initial,
-             v.unit, v.start, v.min, v.max)
-            for v in md.modelVariables
-        ]
-
-    assert rows(packaged) == rows(source), "the packaged variables differ from modelDescription/Gearbox.xml"
-
-
-def test_every_variable_has_a_description(gearbox_md):
-    missing = [v.name for v in gearbox_md.modelVariables if not (v.description or "").strip()]
-    assert not missing, f"variables without a description: {missing}"
-
-
-def test_every_real_variable_has_a_declared_unit(gearbox_md):
-    missing = [v.name for v in gearbox_md.modelVariables if v.type not in UNITLESS_TYPES and not v.unit]
-    assert not missing, f"Real variables without a unit (only Booleans and Integers may go without): {missing}"
-    declared = {u.name for u in gearbox_md.unitDefinitions}
-    undeclared = sorted({v.unit for v in gearbox_md.modelVariables if v.unit and v.unit not in declared})
-    assert not undeclared, f"units used but not declared in UnitDefinitions: {undeclared}"
-    for v in gearbox_md.modelVariables:
-        if v.displayUnit:
-            unit = next(u for u in gearbox_md.unitDefinitions if u.name == v.unit)
-            assert v.displayUnit in {d.name for d in unit.displayUnits}, (
-                f"{v.name}: displayUnit {v.displayUnit} is not a DisplayUnit of {v.unit}"
-            )
 
 
 def test_interface_variables_and_units(gearbox_md):

@@ -25,17 +25,14 @@ from __future__ import annotations
 
 import math
 from ctypes import c_double, c_int, c_uint
-from pathlib import Path
 from typing import Callable
 
 import numpy as np
 import pytest
 
-import fmpy
-from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-from conftest import FmuInstance, raw_call, require_fmu
+from conftest import FmuInstance, model_fixtures, raw_call
 
 GRAVITY = 9.80665  # the value of src/models/hybrid_vehicle/params.rs
 
@@ -63,21 +60,7 @@ LOSSLESS_NEUTRAL = {
 # Fixtures
 
 
-@pytest.fixture(scope="session")
-def hybrid_fmu() -> Path:
-    return require_fmu("HybridVehicle")
-
-
-@pytest.fixture(scope="session")
-def hybrid_md(hybrid_fmu):
-    return read_model_description(str(hybrid_fmu))
-
-
-@pytest.fixture(scope="session")
-def hybrid_unzipdir(hybrid_fmu, tmp_path_factory) -> Path:
-    target = tmp_path_factory.mktemp("HybridVehicle_unzipped")
-    fmpy.extract(str(hybrid_fmu), unzipdir=str(target))
-    return target
+hybrid_fmu, hybrid_md, hybrid_unzipdir = model_fixtures("HybridVehicle", "hybrid")
 
 
 def new_hybrid(unzipdir, md, name: str = "hybrid", values: dict | None = None, init: bool = True,

@@ -1,4 +1,4 @@
-"""Static checks of the packaged HybridVehicle FMU: fmpy's validation, and the default vehicle
+"""Static checks of the packaged HybridVehicle FMU (beyond test_fmu_validate.py): the default vehicle
 file data/vehicles/default-suv.json as the one source of truth of the parameter defaults (every
 parameter there exists in the FMU with that start value, and every FMU parameter is there)."""
 
@@ -8,8 +8,6 @@ import json
 import math
 
 import numpy as np
-from fmpy import read_model_description
-from fmpy.validation import validate_fmu
 
 from test_hybrid_support import (  # noqa: F401 (fixtures)
     HybridLoop,
@@ -38,27 +36,6 @@ def start_as_python(v):
     if v.type == "Integer":
         return int(v.start)
     return float(v.start)
-
-
-def test_validate_fmu_reports_no_problem(hybrid_fmu):
-    # fmpy 0.3.x: schema, variable names and ModelStructure are all checked.
-    problems = validate_fmu(str(hybrid_fmu))
-    assert problems == [], "fmpy.validation.validate_fmu found problems:\n" + "\n".join(problems)
-
-
-def test_packaged_description_matches_source(hybrid_fmu, project_root):
-    """The XML inside the FMU is the reviewed modelDescription/HybridVehicle.xml."""
-    packaged = read_model_description(str(hybrid_fmu))
-    source = read_model_description(str(project_root / "modelDescription" / "HybridVehicle.xml"))
-    assert packaged.guid == source.guid, f"GUID {packaged.guid} differs from the source {source.guid}"
-
-    def rows(md):
-        return [(v.name, v.valueReference, v.type, v.causality, v.variability, v.initial, v.unit,
-                 v.start, v.min, v.max) for v in md.modelVariables]
-
-    assert rows(packaged) == rows(source), (
-        "the packaged variables differ from modelDescription/HybridVehicle.xml: run `cargo xtask dist`"
-    )
 
 
 def test_default_vehicle_parameters_exist_with_their_start_values(hybrid_md, project_root):
