@@ -379,21 +379,34 @@ def fixed_steps(h: float, t_end: float) -> list[float]:
     return [h] * int(round(t_end / h))
 
 
-@pytest.fixture
-def make_clutch(clutch_unzipdir, clutch_md):
-    """Factory: make_clutch(name='clutch', logging_on=True, values=None, init=True) -> FmuInstance.
-    With init=True the instance is set up at t = 0, `values` applied before
-    enterInitializationMode. Every instance made is freed at teardown."""
-    made: list[FmuInstance] = []
+def new_instance(unzipdir, md, name: str, logging_on: bool = True, values: dict | None = None,
+                 init: bool = True, categories: list[str] | None = None) -> FmuInstance:
+    """An instance; with `categories`, debug logging is switched on for just those. With
+    init=True it is set up at t = 0 with `values` (parameters and start inputs) set before
+    fmi2EnterInitializationMode; otherwise `values` are only set."""
+    inst = FmuInstance(unzipdir, md, instance_name=name, logging_on=logging_on)
+    if categories is not None:
+        inst.fmu.setDebugLogging(True, list(categories))
+    if init:
+        inst.initialize(values=values)
+    elif values:
+        inst.set_values(values)
+    return inst
 
-    def make(name: str = "clutch", logging_on: bool = True, values: dict | None = None, init: bool = True,
+
+def instance_factory(unzipdir, md, default_name: str, logging_on: bool = True, new=None):
+    """Body of the make_<model> fixtures: yields make(name, logging_on, values, init,
+    categories, unzipdir) -> FmuInstance, built by `new` (default new_instance, same
+    arguments), and frees every instance made at teardown."""
+    made: list[FmuInstance] = []
+    build = new or new_instance
+    defaults = (logging_on, unzipdir)
+
+    def make(name: str = default_name, logging_on: bool = defaults[0], values: dict | None = None,
+             init: bool = True, categories: list[str] | None = None,
              unzipdir: Path | None = None) -> FmuInstance:
-        inst = FmuInstance(unzipdir or clutch_unzipdir, clutch_md, instance_name=name, logging_on=logging_on)
+        inst = build(unzipdir or defaults[1], md, name, logging_on, values, init, categories)
         made.append(inst)
-        if init:
-            inst.initialize(values=values)
-        elif values:
-            inst.set_values(values)
         return inst
 
     yield make
@@ -402,6 +415,14 @@ def make_clutch(clutch_unzipdir, clutch_md):
             inst.free()
         except Exception:
             pass
+
+
+@pytest.fixture
+def make_clutch(clutch_unzipdir, clutch_md):
+    """Factory: make_clutch(name='clutch', logging_on=True, values=None, init=True) -> FmuInstance.
+    With init=True the instance is set up at t = 0, `values` applied before
+    enterInitializationMode. Every instance made is freed at teardown."""
+    yield from instance_factory(clutch_unzipdir, clutch_md, "clutch")
 
 
 # --------------------------------------------------------------------------------------------

@@ -33,7 +33,7 @@ import pytest
 
 from fmpy.fmi1 import FMICallException
 
-from conftest import FmuInstance, model_fixtures, raw_call
+from conftest import FmuInstance, instance_factory, model_fixtures, raw_call
 
 # --------------------------------------------------------------------------------------------
 # Fixtures
@@ -44,29 +44,10 @@ gearbox_fmu, gearbox_md, gearbox_unzipdir = model_fixtures("Gearbox", "gearbox")
 
 @pytest.fixture
 def make_gearbox(gearbox_unzipdir, gearbox_md):
-    """Factory: make_gearbox(name='gearbox', logging_on=False, values=None, init=True).
-    Logging is off by default: with loggingOn every FMI call is logged (logCalls), which
-    costs time in long loops. Every instance made is freed at teardown."""
-    made: list[FmuInstance] = []
-
-    def make(name: str = "gearbox", logging_on: bool = False, values: dict | None = None,
-             init: bool = True, categories: list[str] | None = None) -> FmuInstance:
-        inst = FmuInstance(gearbox_unzipdir, gearbox_md, instance_name=name, logging_on=logging_on)
-        made.append(inst)
-        if categories is not None:
-            inst.fmu.setDebugLogging(True, categories)
-        if init:
-            inst.initialize(values=values)
-        elif values:
-            inst.set_values(values)
-        return inst
-
-    yield make
-    for inst in made:
-        try:
-            inst.free()
-        except Exception:
-            pass
+    """Factory: make_gearbox(name='gearbox', logging_on=False, values=None, init=True,
+    categories=None). Logging is off by default: with loggingOn every FMI call is logged
+    (logCalls), which costs time in long loops. Every instance made is freed at teardown."""
+    yield from instance_factory(gearbox_unzipdir, gearbox_md, "gearbox", logging_on=False)
 
 
 # --------------------------------------------------------------------------------------------

@@ -32,7 +32,7 @@ import pytest
 
 from fmpy.fmi1 import FMICallException
 
-from conftest import FmuInstance, model_fixtures, raw_call
+from conftest import FmuInstance, instance_factory, model_fixtures, new_instance, raw_call
 
 GRAVITY = 9.80665  # the value of src/models/hybrid_vehicle/params.rs
 
@@ -68,14 +68,8 @@ def new_hybrid(unzipdir, md, name: str = "hybrid", values: dict | None = None, i
     """An instance; with logging on only `categories` (default CATEGORIES) are logged. With
     init=True it is set up at t = 0 with `values` (parameters and start inputs) set before
     fmi2EnterInitializationMode."""
-    inst = FmuInstance(unzipdir, md, instance_name=name, logging_on=logging_on)
-    if logging_on:
-        inst.fmu.setDebugLogging(True, list(categories or CATEGORIES))
-    if init:
-        inst.initialize(values=values)
-    elif values:
-        inst.set_values(values)
-    return inst
+    cats = list(categories or CATEGORIES) if logging_on else None
+    return new_instance(unzipdir, md, name, logging_on, values, init, cats)
 
 
 @pytest.fixture
@@ -83,20 +77,10 @@ def make_hybrid(hybrid_unzipdir, hybrid_md):
     """Factory: make_hybrid(name='hybrid', values=None, init=True, logging_on=True,
     categories=None) -> FmuInstance (see new_hybrid). Every instance made is freed at
     teardown."""
-    made: list[FmuInstance] = []
+    def new(unzipdir, md, name, logging_on, values, init, categories):
+        return new_hybrid(unzipdir, md, name, values, init, logging_on, categories)
 
-    def make(name: str = "hybrid", values: dict | None = None, init: bool = True,
-             logging_on: bool = True, categories: list[str] | None = None) -> FmuInstance:
-        inst = new_hybrid(hybrid_unzipdir, hybrid_md, name, values, init, logging_on, categories)
-        made.append(inst)
-        return inst
-
-    yield make
-    for inst in made:
-        try:
-            inst.free()
-        except Exception:
-            pass
+    yield from instance_factory(hybrid_unzipdir, hybrid_md, "hybrid", new=new)
 
 
 # --------------------------------------------------------------------------------------------
