@@ -27,9 +27,37 @@ pub struct PlatformBinary {
     pub bytes: Vec<u8>,
 }
 
+/// Which platforms `dist` builds.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Scope {
+    /// Every platform of [`PLATFORMS`]: what ships and what the tests check.
+    All,
+    /// linux64 only (`cargo xtask dist --host`): a quick build for iterating on the models;
+    /// these archives are not for release and the platform tests reject them.
+    Host,
+}
+
+impl Scope {
+    fn platforms(self) -> &'static [Platform] {
+        match self {
+            Scope::All => PLATFORMS,
+            Scope::Host => {
+                let host = PLATFORMS.iter().position(|p| p.fmi2_dir == "linux64");
+                let host = host.expect("the platform table has linux64");
+                &PLATFORMS[host..=host]
+            }
+        }
+    }
+}
+
 /// Builds the library for every platform and writes target/fmu/<modelName>.fmu for every
 /// model description. Returns the paths written.
 pub fn dist() -> Result<Vec<PathBuf>> {
+    dist_for(Scope::All)
+}
+
+/// As [`dist`], for the platforms of `scope`.
+pub fn dist_for(scope: Scope) -> Result<Vec<PathBuf>> {
     let root = util::project_root();
 
     // Read the descriptions first: a broken XML fails in a second, not after a release build.
@@ -43,7 +71,14 @@ pub fn dist() -> Result<Vec<PathBuf>> {
             .join(", ")
     );
 
-    let binaries = build_all_platforms()?;
+    let platforms = scope.platforms();
+    let binaries = build_platforms(platforms)?;
+    if scope == Scope::Host {
+        println!(
+            "note: --host packages the {} binary only; run `cargo xtask dist` before a release or the full test suite",
+            platforms[0].fmi2_dir
+        );
+    }
 
     let out_dir = util::fmu_dir();
     util::create_dir_all(&out_dir)?;
@@ -69,28 +104,33 @@ pub fn dist() -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
     for m in &models {
         let path = out_dir.join(format!("{}.fmu", m.md.model_name()));
-        write_fmu(&root, m, &binaries, &path)?;
+        write_fmu(&root, m, &binaries, platforms, &path)?;
         written.push(path);
     }
     // The closed loop (DriveCycle, HybridController, HybridVehicle) as an SSP, from the FMUs
     // just written.
     if let Some(path) = crate::ssp::write_system(&models, &out_dir)? {
-        let fmus =
-            packaged::check_ssp(&util::read(&path)?).map_err(|e| format!("{}: {e}", rel(&path)))?;
+        let fmus = packaged::check_ssp_for(&util::read(&path)?, platforms)
+            .map_err(|e| format!("{}: {e}", rel(&path)))?;
         println!(
-            "{}: its {} FMUs carry every platform's binary",
+            "{}: its {} FMUs carry the binaries of {}",
             rel(&path),
-            fmus.len()
+            fmus.len(),
+            platforms
+                .iter()
+                .map(|p| p.fmi2_dir)
+                .collect::<Vec<_>>()
+                .join(", ")
         );
         written.push(path);
     }
     Ok(written)
 }
 
-/// Cross-builds the release library for every platform and checks each binary: the zig
+/// Cross-builds the release library for the given platforms and checks each binary: the zig
 /// targets in one cargo invocation (cargo schedules them together), the Apple targets in
 /// another.
-fn build_all_platforms() -> Result<Vec<PlatformBinary>> {
+fn build_platforms(platforms: &'static [Platform]) -> Result<Vec<PlatformBinary>> {
     let toolchain = toolchain::ensure()?;
     let root = util::project_root();
 
@@ -107,7 +147,7 @@ fn build_all_platforms() -> Result<Vec<PlatformBinary>> {
         .args(["build", "--release", "--lib", "-p", "powertrain-fmu"])
         .env("SDKROOT", &toolchain.darwin_sdk);
     let mut apple_targets = 0;
-    for platform in PLATFORMS {
+    for platform in platforms {
         match &platform.build {
             Build::Zig { zig_target, .. } => {
                 zig.args(["--target", zig_target]);
@@ -134,7 +174,7 @@ fn build_all_platforms() -> Result<Vec<PlatformBinary>> {
     }
 
     let mut binaries = Vec::new();
-    for platform in PLATFORMS {
+    for platform in platforms {
         let (label, bytes) = match &platform.build {
             Build::Zig { output, .. } => {
                 let path = util::target_dir().join(output);
@@ -200,7 +240,13 @@ fn remove_stale(out_dir: &Path, models: &[ModelFile]) -> Result<()> {
     Ok(())
 }
 
-fn write_fmu(root: &Path, m: &ModelFile, binaries: &[PlatformBinary], path: &Path) -> Result<()> {
+fn write_fmu(
+    root: &Path,
+    m: &ModelFile,
+    binaries: &[PlatformBinary],
+    platforms: &[Platform],
+    path: &Path,
+) -> Result<()> {
     let md = &m.md;
     let fragment_path = doc::fragment_path(root, md.model_name());
     let fragment = if fragment_path.is_file() {
@@ -260,7 +306,7 @@ fn write_fmu(root: &Path, m: &ModelFile, binaries: &[PlatformBinary], path: &Pat
         }
     );
     // Read the archive back: every platform's binary is in it and passes its checks.
-    packaged::check_fmu(&bytes).map_err(|e| format!("{}: {e}", rel(path)))?;
+    packaged::check_fmu_for(&bytes, platforms).map_err(|e| format!("{}: {e}", rel(path)))?;
     // And show what is inside.
     let mut archive = ZipArchive::new(Cursor::new(&bytes))
         .map_err(|e| format!("{} is not a readable zip: {e}", rel(path)))?;

@@ -30,6 +30,7 @@ usage: cargo xtask <command> [options]
 commands:
   dist            build the cdylib (release) and write target/fmu/<modelName>.fmu
                   for every modelDescription/*.xml, and the SSP target/fmu/HybridVehicleSystem.ssp
+                  --host  linux64 only: a quick build while iterating on a model (not for release)
   run [--cycle wltc|nedc|PATH] [--params PATH] [--out DIR] [--quick]
                   dist, then the closed-loop drive cycle (examples/drive_cycle.rs, release):
                   out/<cycle>/run.csv, summary.json and run.png (tools/plot_run.py)
@@ -62,6 +63,7 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         ("dist", []) => dist::dist().map(|_| ()),
+        ("dist", ["--host"]) => dist::dist_for(dist::Scope::Host).map(|_| ()),
         ("test", []) => test::test(false),
         ("test", ["--quick"]) => test::test(true),
         ("bench", []) => bench::bench(bench::Which::Both),

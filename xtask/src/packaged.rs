@@ -9,18 +9,23 @@ use zip::ZipArchive;
 
 use crate::binary;
 use crate::model::ModelDescription;
-use crate::platforms::{self, PLATFORMS};
+use crate::platforms::{self, Platform, PLATFORMS};
 use crate::util::Result;
 
 /// One line per platform binary found and checked.
 pub fn check_fmu(bytes: &[u8]) -> Result<Vec<String>> {
+    check_fmu_for(bytes, PLATFORMS)
+}
+
+/// As [`check_fmu`], for the given platforms only (`dist --host` packages one).
+pub fn check_fmu_for(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
     let mut archive =
         ZipArchive::new(Cursor::new(bytes)).map_err(|e| format!("not a readable zip: {e}"))?;
     let xml = read_entry(&mut archive, "modelDescription.xml")?;
     let xml = String::from_utf8(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
     let md = ModelDescription::parse(&xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
     let mut lines = Vec::new();
-    for platform in PLATFORMS {
+    for platform in platforms {
         let name = format!(
             "binaries/{}/{}.{}",
             platform.fmi2_dir,
@@ -38,6 +43,11 @@ pub fn check_fmu(bytes: &[u8]) -> Result<Vec<String>> {
 
 /// Checks every `.fmu` inside an SSP; returns their entry names.
 pub fn check_ssp(bytes: &[u8]) -> Result<Vec<String>> {
+    check_ssp_for(bytes, PLATFORMS)
+}
+
+/// As [`check_ssp`], for the given platforms only.
+pub fn check_ssp_for(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
     let mut archive =
         ZipArchive::new(Cursor::new(bytes)).map_err(|e| format!("not a readable zip: {e}"))?;
     let names: Vec<String> = archive
@@ -50,7 +60,7 @@ pub fn check_ssp(bytes: &[u8]) -> Result<Vec<String>> {
     }
     for name in &names {
         let fmu = read_entry(&mut archive, name)?;
-        check_fmu(&fmu).map_err(|e| format!("{name}: {e}"))?;
+        check_fmu_for(&fmu, platforms).map_err(|e| format!("{name}: {e}"))?;
     }
     Ok(names)
 }
