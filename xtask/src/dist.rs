@@ -110,7 +110,7 @@ pub fn dist_for(scope: Scope) -> Result<Vec<PathBuf>> {
     // The closed loop (DriveCycle, HybridController, HybridVehicle) as an SSP, from the FMUs
     // just written.
     if let Some(path) = crate::ssp::write_system(&models, &out_dir)? {
-        let fmus = packaged::check_ssp_for(&util::read(&path)?, platforms)
+        let fmus = packaged::check_ssp(&util::read(&path)?, platforms)
             .map_err(|e| format!("{}: {e}", rel(&path)))?;
         println!(
             "{}: its {} FMUs carry the binaries of {}",
@@ -306,7 +306,7 @@ fn write_fmu(
         }
     );
     // Read the archive back: every platform's binary is in it and passes its checks.
-    packaged::check_fmu_for(&bytes, platforms).map_err(|e| format!("{}: {e}", rel(path)))?;
+    packaged::check_fmu(&bytes, platforms).map_err(|e| format!("{}: {e}", rel(path)))?;
     // And show what is inside.
     let mut archive = ZipArchive::new(Cursor::new(&bytes))
         .map_err(|e| format!("{} is not a readable zip: {e}", rel(path)))?;

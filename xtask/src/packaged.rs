@@ -12,13 +12,9 @@ use crate::model::ModelDescription;
 use crate::platforms::{self, Platform, PLATFORMS};
 use crate::util::Result;
 
-/// One line per platform binary found and checked.
-pub fn check_fmu(bytes: &[u8]) -> Result<Vec<String>> {
-    check_fmu_for(bytes, PLATFORMS)
-}
-
-/// As [`check_fmu`], for the given platforms only (`dist --host` packages one).
-pub fn check_fmu_for(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
+/// One line per platform binary found and checked, for the given platforms (every one of
+/// [`PLATFORMS`] for what ships; `dist --host` packages one).
+pub fn check_fmu(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
     let mut archive =
         ZipArchive::new(Cursor::new(bytes)).map_err(|e| format!("not a readable zip: {e}"))?;
     let xml = read_entry(&mut archive, "modelDescription.xml")?;
@@ -41,13 +37,8 @@ pub fn check_fmu_for(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>
     Ok(lines)
 }
 
-/// Checks every `.fmu` inside an SSP; returns their entry names.
-pub fn check_ssp(bytes: &[u8]) -> Result<Vec<String>> {
-    check_ssp_for(bytes, PLATFORMS)
-}
-
-/// As [`check_ssp`], for the given platforms only.
-pub fn check_ssp_for(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
+/// Checks every `.fmu` inside an SSP for the given platforms; returns their entry names.
+pub fn check_ssp(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
     let mut archive =
         ZipArchive::new(Cursor::new(bytes)).map_err(|e| format!("not a readable zip: {e}"))?;
     let names: Vec<String> = archive
@@ -60,7 +51,7 @@ pub fn check_ssp_for(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>
     }
     for name in &names {
         let fmu = read_entry(&mut archive, name)?;
-        check_fmu_for(&fmu, platforms).map_err(|e| format!("{name}: {e}"))?;
+        check_fmu(&fmu, platforms).map_err(|e| format!("{name}: {e}"))?;
     }
     Ok(names)
 }
@@ -93,14 +84,15 @@ mod tests {
             let bytes = || std::fs::read(&path).unwrap();
             match path.extension().and_then(|e| e.to_str()) {
                 Some("fmu") => {
-                    let lines = check_fmu(&bytes()).unwrap_or_else(|e| {
+                    let lines = check_fmu(&bytes(), PLATFORMS).unwrap_or_else(|e| {
                         panic!("{}: {e}", path.display());
                     });
                     assert_eq!(lines.len(), PLATFORMS.len());
                     fmus += 1;
                 }
                 Some("ssp") => {
-                    check_ssp(&bytes()).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                    check_ssp(&bytes(), PLATFORMS)
+                        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
                     ssps += 1;
                 }
                 _ => {}
