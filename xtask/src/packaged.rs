@@ -9,11 +9,11 @@ use zip::ZipArchive;
 
 use crate::binary;
 use crate::model::ModelDescription;
-use crate::platforms::{self, Platform, PLATFORMS};
+use crate::platforms::{self, Platform};
 use crate::util::Result;
 
 /// One line per platform binary found and checked, for the given platforms (every one of
-/// [`PLATFORMS`] for what ships; `dist --host` packages one).
+/// [`PLATFORMS`](crate::platforms::PLATFORMS) for what ships; `dist --host` packages one).
 pub fn check_fmu(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
     let mut archive =
         ZipArchive::new(Cursor::new(bytes)).map_err(|e| format!("not a readable zip: {e}"))?;
@@ -69,6 +69,7 @@ fn read_entry(archive: &mut ZipArchive<Cursor<&[u8]>>, name: &str) -> Result<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::platforms::PLATFORMS;
     use crate::util;
 
     /// The archives in target/fmu (run `cargo xtask dist` first; `cargo xtask test` does).
