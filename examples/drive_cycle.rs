@@ -726,6 +726,18 @@ pub struct RunOptions {
     pub progress: bool,
 }
 
+/// What the evaluation suite (examples/suite) adds to a plain run; [`run_closed_loop`] runs
+/// without any of it.
+#[derive(Clone, Debug, Default)]
+pub struct RunExtras {
+    /// Vehicle inputs that nothing drives (`roadGrade`, ...), held at these values for the
+    /// whole run (set before initialization). A name that is not a free Real input is an error.
+    pub fixed_inputs: Vec<(String, f64)>,
+    /// Key-off soaks `[from, to)` (s): the engine is switched off and neither engine nor MG
+    /// gets a torque request, whatever the controller asks (FTP-75's 10-minute soak).
+    pub key_off: Vec<(f64, f64)>,
+}
+
 /// Columns of run.csv, in order: (column, which FMU's output). Missing ones are left out.
 const RECORD: &[(&str, Fmu)] = &[
     ("vehicleSpeed", Fmu::Vehicle),
@@ -772,6 +784,7 @@ const RECORD: &[(&str, Fmu)] = &[
     ("energy.dmfLoss", Fmu::Vehicle),
     ("energy.stored", Fmu::Vehicle),
     ("energy.balanceError", Fmu::Vehicle),
+    ("engine.coolantTemperature", Fmu::Vehicle),
 ];
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -1184,6 +1197,34 @@ pub fn run_closed_loop(
     cycle: &Cycle,
     opts: &RunOptions,
 ) -> Result<RunOutput, BoxError> {
+    run_closed_loop_with(
+        vehicle,
+        controller,
+        wiring,
+        params,
+        cycle,
+        opts,
+        &RunExtras::default(),
+    )
+}
+
+/// The vehicle-input slots a key-off soak overrides: `iceOn` (Boolean) and the torque
+/// requests (Real), where the wiring drives them.
+struct KeyOffSlots {
+    ice_on: Option<Slot>,
+    torques: Vec<Slot>,
+}
+
+/// [`run_closed_loop`] with the suite's additions (fixed free inputs, key-off soaks).
+pub fn run_closed_loop_with(
+    vehicle: &Fmi2Import,
+    controller: &Fmi2Import,
+    wiring: &Wiring,
+    params: &ParameterFile,
+    cycle: &Cycle,
+    opts: &RunOptions,
+    extras: &RunExtras,
+) -> Result<RunOutput, BoxError> {
     let h = opts.step;
     if !(h.is_finite() && h > 0.0) {
         return Err(format!("the step must be a positive number, not {h}").into());
@@ -1226,6 +1267,19 @@ pub fn run_closed_loop(
         .map_err(ctx(vname, "fmi2SetupExperiment"))?;
     apply_parameters(&mut veh, &vehicle_params)
         .map_err(|e| format!("{vname}: setting the parameters: {e}"))?;
+    for (name, value) in &extras.fixed_inputs {
+        if !wiring.vehicle_inputs_free.contains(name) {
+            return Err(format!("{vname}.{name} is not an input that nothing drives").into());
+        }
+        let var = vmd
+            .model_variable_by_name(name)
+            .map_err(|_| format!("{vname} has no variable {name}"))?;
+        if Kind::of(&var.elem) != Some(Kind::Real) {
+            return Err(format!("{vname}.{name} is not a Real input").into());
+        }
+        veh.set_real(&[var.value_reference], &[*value])
+            .map_err(|e| fmu_error(format!("{vname}: the FMU rejected {name} = {value}"), e))?;
+    }
     veh.enter_initialization_mode()
         .map_err(ctx(vname, "fmi2EnterInitializationMode"))?;
     veh.exit_initialization_mode().map_err(ctx(
@@ -1289,6 +1343,14 @@ pub fn run_closed_loop(
         rows.push(row);
     };
 
+    let key_off_slots = KeyOffSlots {
+        ice_on: veh_in.slot("iceOn").filter(|s| s.kind == Kind::Boolean),
+        torques: ["iceTorqueRequest", "mgTorqueRequest"]
+            .iter()
+            .filter_map(|n| veh_in.slot(n).filter(|s| s.kind == Kind::Real))
+            .collect(),
+    };
+
     // --- Loop ----------------------------------------------------------------------------------
     let mut analyzer = Analyzer::new(cycle, h, facts.wheel_body_mass);
     analyzer.sample(t0, &probes, &veh_out, &ctl_out, false);
@@ -1317,6 +1379,14 @@ pub fn run_closed_loop(
         ctl_out.read(&mut ctl)?;
         for l in &wiring.to_vehicle {
             veh_in.copy_from(l.to, &ctl_out, l.from);
+        }
+        if extras.key_off.iter().any(|&(a, b)| t >= a && t < b) {
+            if let Some(s) = key_off_slots.ice_on {
+                veh_in.bools[s.index] = 0;
+            }
+            for s in &key_off_slots.torques {
+                veh_in.reals[s.index] = 0.0;
+            }
         }
         veh_in
             .write(&mut veh)

@@ -58,6 +58,9 @@ pub struct HcuParams {
     pub brake_hold_torque: f64,
     pub regen_speed_min: f64,
     pub stop_speed: f64,
+    /// Whether the MG may add torque beyond the engine's full load in hybrid mode
+    /// (`hcu.boost`); off, the engine alone drives at full load (performance tests without boost).
+    pub boost: bool,
     pub standstill_speed: f64,
     pub wheel_radius: f64,
     /// Engine drag the MG overcomes in electric driving: T0 + c1·ω (estimate).
@@ -223,8 +226,13 @@ impl Hcu {
                         let mut mg = -charge;
                         let mut ice = t_in - mg;
                         if ice > i.ice_torque_max {
-                            // Boost: the MG adds what the engine cannot give.
-                            mg = t_in - i.ice_torque_max;
+                            // Boost: the MG adds what the engine cannot give. Without boost
+                            // the MG keeps only its charging torque (never a drive torque).
+                            mg = if p.boost {
+                                t_in - i.ice_torque_max
+                            } else {
+                                mg.min(0.0)
+                            };
                             ice = i.ice_torque_max;
                         }
                         if ice < 0.0 {

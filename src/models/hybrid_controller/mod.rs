@@ -93,6 +93,7 @@ impl Params {
             brake_hold_torque: r(vars::hcu::BRAKE_HOLD_TORQUE),
             regen_speed_min: r(vars::hcu::REGEN_SPEED_MIN),
             stop_speed: r(vars::hcu::STOP_SPEED),
+            boost: values.boolean(vars::hcu::BOOST),
             standstill_speed: driver_params.standstill_speed,
             wheel_radius: driver_params.wheel_radius,
             engine_drag: (15.0, 0.03),
