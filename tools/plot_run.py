@@ -6,8 +6,9 @@
 One PNG with stacked panels sharing the time axis: target and vehicle speed (km/h), engaged
 gear, engine and MG speed (rpm), battery state of charge (%), fuel used (g). The phases of
 WLTC (low 0-589 s, medium 590-1022 s, high 1023-1477 s, extra high 1478-1800 s) and NEDC (ECE
-0-780 s, EUDC 781-1180 s) are shaded and labelled when --cycle-name names one of them (any
-name containing "wltc" or "nedc"); other cycles are left unshaded. If summary.json sits next
+0-780 s, EUDC 781-1180 s), FTP-75 (bags 1-3 and the soak) and HWFET are shaded and labelled
+when --cycle-name names one of them (any name containing "wltc", "nedc", "ftp75" or
+"hwfet"); other cycles are left unshaded. If summary.json sits next
 to the CSV, its headline figures go into the title.
 
 Needs numpy and matplotlib (the Agg backend: no display).
@@ -40,8 +41,15 @@ PHASES = {
         ("extra high  1478–1800 s", 1477.5, 1800),
     ],
     "nedc": [("ECE-15 ×4 (urban)  0–780 s", 0, 780.5), ("EUDC (extra-urban)  781–1180 s", 780.5, 1180)],
+    "ftp75": [
+        ("bag 1 cold transient  0–505 s", 0, 505),
+        ("bag 2 stabilized  505–1369 s", 505, 1369),
+        ("soak, key off  10 min", 1369, 1969),
+        ("bag 3 hot transient  1969–2474 s", 1969, 2474),
+    ],
+    "hwfet": [("HWFET  0–765 s", 0, 765)],
 }
-TITLES = {"wltc": "WLTC class 3b", "nedc": "NEDC"}
+TITLES = {"wltc": "WLTC class 3b", "nedc": "NEDC", "ftp75": "FTP-75", "hwfet": "HWFET"}
 PHASE_COLOURS = ["#e8f1fb", "#fdf3e3", "#eaf6ea", "#f6e9f4"]
 
 
@@ -170,7 +178,7 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("csv", type=Path, help="run.csv of examples/drive_cycle.rs")
     parser.add_argument("png", type=Path, help="PNG to write")
-    parser.add_argument("--cycle-name", help="wltc, nedc (phases shaded) or any other name")
+    parser.add_argument("--cycle-name", help="wltc, nedc, ftp75, hwfet (phases shaded) or any other name")
     args = parser.parse_args(argv)
     run = read_run(args.csv)
     missing = [c for c in ("time", "targetSpeed", "vehicleSpeed", "gear", "iceSpeed", "mgSpeed", "soc", "fuelMass") if c not in run]

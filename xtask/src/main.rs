@@ -36,6 +36,12 @@ commands:
                   out/<cycle>/run.csv, summary.json and run.png (tools/plot_run.py)
                   defaults: WLTC class 3b, data/vehicles/default-suv.json, out/<cycle>
                   --quick  only the first 180 s of the cycle (out/<cycle>-quick)
+                  cycles: wltc, nedc, ftp75, hwfet, udds (data/cycles) or a CSV
+  run --suite [--params PATH] [--out DIR] [--quick]
+                  the evaluation suite (examples/suite): WLTC per phase, NEDC, FTP-75,
+                  HWFET, EPA combined, charge-balance corrections, performance tests;
+                  out/suite/summary.md + summary.json, per-cycle CSVs/plots, overview.png
+                  --quick  a smoke run: every cycle cut to 200 s (out/suite-quick)
   test [--quick]  the whole test suite: environment check, Python venv, cargo fmt,
                   cargo clippy, dist, cargo test, pytest, memcheck, fuzz (60 s per target)
                   --quick  skip cargo fmt, cargo clippy, memcheck and fuzz

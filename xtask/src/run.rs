@@ -14,20 +14,25 @@ pub struct Options {
     pub cycle: String,
     pub params: Option<PathBuf>,
     pub out: Option<PathBuf>,
-    /// Only the first [`QUICK_SECONDS`] of the cycle.
+    /// Only the first [`QUICK_SECONDS`] of the cycle (with `--suite`: of every cycle, a
+    /// smoke run).
     pub quick: bool,
+    /// The evaluation suite (examples/suite) instead of one cycle.
+    pub suite: bool,
 }
 
 /// Simulated time of `--quick`: the first three minutes (the start of WLTC's low phase).
 pub const QUICK_SECONDS: f64 = 180.0;
 
-/// Parses `[--cycle wltc|nedc|PATH] [--params PATH] [--out DIR] [--quick]`.
+/// Parses `[--cycle wltc|nedc|ftp75|hwfet|udds|PATH] [--params PATH] [--out DIR] [--quick]
+/// [--suite]`.
 pub fn parse(args: &[&str]) -> std::result::Result<Options, String> {
     let mut opts = Options {
         cycle: "wltc".to_owned(),
         params: None,
         out: None,
         quick: false,
+        suite: false,
     };
     let mut it = args.iter();
     while let Some(&arg) = it.next() {
@@ -41,6 +46,7 @@ pub fn parse(args: &[&str]) -> std::result::Result<Options, String> {
             "--params" => opts.params = Some(value()?.into()),
             "--out" => opts.out = Some(value()?.into()),
             "--quick" => opts.quick = true,
+            "--suite" => opts.suite = true,
             other => return Err(format!("unexpected argument `{other}` for `run`")),
         }
     }
@@ -59,10 +65,17 @@ fn from_cwd(path: &Path) -> PathBuf {
 }
 
 pub fn run(opts: &Options) -> Result<()> {
+    if opts.suite {
+        return suite(opts);
+    }
     let root = util::project_root();
     let (cycle_path, cycle_name) = match opts.cycle.as_str() {
         "wltc" => (root.join("data/cycles/wltc-class3b.csv"), "wltc".to_owned()),
         "nedc" => (root.join("data/cycles/nedc.csv"), "nedc".to_owned()),
+        name @ ("ftp75" | "hwfet" | "udds") => (
+            root.join(format!("data/cycles/{name}.csv")),
+            name.to_owned(),
+        ),
         path => {
             let p = from_cwd(Path::new(path));
             let stem = p
@@ -73,7 +86,7 @@ pub fn run(opts: &Options) -> Result<()> {
     };
     if !cycle_path.is_file() {
         return Err(format!(
-            "cycle {} not found (give wltc, nedc or the path of a time_s,speed_kmh CSV)",
+            "cycle {} not found (give wltc, nedc, ftp75, hwfet, udds or the path of a time_s,speed_kmh CSV)",
             cycle_path.display()
         ));
     }
@@ -153,6 +166,98 @@ pub fn run(opts: &Options) -> Result<()> {
     Ok(())
 }
 
+/// The cycles of the suite, as examples/suite/cycles.rs names their folders.
+const SUITE_CYCLES: [&str; 4] = ["wltc", "nedc", "ftp75", "hwfet"];
+
+/// `cargo xtask run --suite`: venv, dist, examples/suite.rs (release), then one plot per cycle
+/// (tools/plot_run.py) and the one-page overview (tools/plot_suite.py).
+fn suite(opts: &Options) -> Result<()> {
+    let root = util::project_root();
+    let params = opts
+        .params
+        .as_deref()
+        .map_or_else(|| root.join("data/vehicles/default-suv.json"), from_cwd);
+    if !params.is_file() {
+        return Err(format!("parameter file {} not found", params.display()));
+    }
+    let out = opts.out.as_deref().map_or_else(
+        || {
+            root.join("out")
+                .join(if opts.quick { "suite-quick" } else { "suite" })
+        },
+        from_cwd,
+    );
+
+    util::header("Python venv (for the plots)");
+    let python = venv::ensure()?;
+
+    util::header("dist");
+    dist::dist()?;
+
+    util::header("evaluation suite (cargo run --release --example suite)");
+    let mut cmd = util::cargo();
+    cmd.args([
+        "run",
+        "--release",
+        "-p",
+        "powertrain-fmu",
+        "--example",
+        "suite",
+        "--",
+    ]);
+    cmd.arg("--params")
+        .arg(&params)
+        .arg("--out")
+        .arg(&out)
+        .arg("--vehicle")
+        .arg(util::fmu_dir().join("HybridVehicle.fmu"))
+        .arg("--controller")
+        .arg(util::fmu_dir().join("HybridController.fmu"));
+    if opts.quick {
+        cmd.arg("--quick");
+    }
+    util::run(&mut cmd)?;
+
+    util::header("plots (tools/plot_run.py per cycle, tools/plot_suite.py overview)");
+    for name in SUITE_CYCLES {
+        let dir = out.join(name);
+        util::run(
+            Command::new(&python)
+                .current_dir(&root)
+                .arg("tools/plot_run.py")
+                .arg(dir.join("run.csv"))
+                .arg(dir.join("run.png"))
+                .arg("--cycle-name")
+                .arg(name),
+        )?;
+    }
+    let overview = out.join("overview.png");
+    util::run(
+        Command::new(&python)
+            .current_dir(&root)
+            .arg("tools/plot_suite.py")
+            .arg(&out)
+            .arg(&overview),
+    )?;
+
+    println!();
+    println!(
+        "evaluation suite{}:",
+        if opts.quick { " (quick)" } else { "" }
+    );
+    println!(
+        "  table     {} and summary.json",
+        rel(&out.join("summary.md"))
+    );
+    println!("  overview  {}", rel(&overview));
+    println!(
+        "  cycles    {}/{{{}}}/run.csv, summary.json, run.png",
+        rel(&out),
+        SUITE_CYCLES.join(",")
+    );
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -165,5 +270,7 @@ mod tests {
         assert_eq!(o.out.as_deref(), Some(Path::new("x")));
         assert!(parse(&["--cycle"]).is_err());
         assert!(parse(&["--bogus"]).is_err());
+        let o = parse(&["--suite", "--quick"]).expect("parses");
+        assert!(o.suite && o.quick);
     }
 }
