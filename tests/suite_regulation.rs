@@ -65,7 +65,14 @@ fn gtr15_corrects_a_discharge_above_the_criterion_only() {
     // FC 8.0 l/100 km over 20 km, fuel energy 20 000 Wh, K = 0.03 l/100 km per Wh/km.
     // ΔE = −300 Wh: c = 300/20000 = 1.5 % > 0.5 %, discharged: corrected,
     // EC_DC = −15 Wh/km, FC = 8.0 − 0.03·(−15) = 8.45.
-    let c = correct(ChargeRule::Gtr15, 8.0, -300.0, 20.0, 0.03, (-300.0, 20000.0));
+    let c = correct(
+        ChargeRule::Gtr15,
+        8.0,
+        -300.0,
+        20.0,
+        0.03,
+        (-300.0, 20000.0),
+    );
     close(c.criterion, 0.015, 1e-15);
     assert!(c.applied);
     close(c.fc, 8.45, 1e-12);
@@ -87,7 +94,14 @@ fn gtr15_corrects_a_discharge_above_the_criterion_only() {
 
 #[test]
 fn j1711_accepts_nec_within_one_percent_and_corrects_beyond_either_sign() {
-    let c = correct(ChargeRule::J1711, 8.0, -150.0, 20.0, 0.03, (-150.0, 20000.0));
+    let c = correct(
+        ChargeRule::J1711,
+        8.0,
+        -150.0,
+        20.0,
+        0.03,
+        (-150.0, 20000.0),
+    );
     close(c.criterion, 0.0075, 1e-15);
     assert!(!c.applied);
     close(c.fc, 8.0, 0.0);

@@ -332,11 +332,9 @@ fn run_cycle(
         .collect();
     let whole = phase_result(def, "whole cycle", whole_s.clone(), k, &whole_s, nominal);
 
-    let hot_fc = if rig.thermal && matches!(def.start, Start::Cold(_)) {
-        let vehicle = vec![
-            (AMBIENT, json!(cycles::FTP_SOAK_K)),
-            ("battery.socStart", json!(soc0)),
-        ];
+    let hot_fc = if let (true, Start::Cold(ambient)) = (rig.thermal, def.start) {
+        // Same ambient, the engine starting warm (the FMU's default).
+        let vehicle = vec![(AMBIENT, json!(ambient)), ("battery.socStart", json!(soc0))];
         let run = rig.run(&cycle, duration, RECORD_INTERVAL, &extras, &vehicle, &[])?;
         let s = Stretch::of(&run, 0.0, duration);
         progress.done(&format!("{} hot start: {:.2} l/100 km", def.title, s.fc()));

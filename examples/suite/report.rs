@@ -87,7 +87,8 @@ impl Report<'_> {
                     "whole": phase_json(&c.whole),
                     "phases": c.phases.iter().map(phase_json).collect::<Vec<_>>(),
                     "hot_start_l_per_100km": c.hot_fc.map_or(Json::Null, num),
-                    "cold_start_penalty_percent": c.hot_fc.map_or(Json::Null, |h| num(100.0 * (c.whole.correction.fc / h - 1.0))),
+                    "cold_start_penalty_percent": c.hot_fc.map_or(Json::Null, |h| num(100.0 * (c.whole.stretch.fc() / h - 1.0))),
+                    "cold_start_penalty_definition": "measured l/100 km of the cold-start run over the hot-start run (same ambient, same start SOC, no charge correction), minus 1",
                 })
             })
             .collect();
@@ -156,7 +157,7 @@ impl Report<'_> {
         let _ = writeln!(m, "## Cycles\n");
         let _ = writeln!(
             m,
-            "| cycle | phase | start | km | measured l/100 km | ΔE battery Wh | criterion | rule | l/100 km | g CO2/km | fixed-η alt. l/100 km |"
+            "| cycle | phase | start | km | measured l/100 km | ΔE battery Wh | criterion (whole test) | rule | l/100 km | g CO2/km | fixed-η alt. l/100 km |"
         );
         let _ = writeln!(m, "|---|---|---|---|---|---|---|---|---|---|---|");
         for c in self.cycles {
