@@ -341,6 +341,24 @@ def test_boost_beyond_the_engine_limit(make_controller, ice_max):
     )
 
 
+@pytest.mark.parametrize("soc", [0.45, 0.75])
+def test_no_boost_leaves_the_engine_alone_at_full_load(make_controller, soc):
+    """hcu.boost = false (the suite's performance tests without boost): the same demand beyond
+    iceTorqueMax gives the engine its limit and the MG no drive torque: its charging torque at a
+    low SOC (< 0), nothing at a high one (where the load-point shift would discharge)."""
+    ice_max = 60.0
+    ctl = make_controller(f"no-boost-{soc}", {"iceTorqueMax": ice_max, "hcu.boost": False})
+    ctl.to_hybrid(12.0, 3, soc=soc, targetSpeed=12.5)
+    out = ctl.step()
+    t_in = out["driver.wheelTorqueDemand"] * ctl.ipw(3)
+    assert t_in > ice_max + 40, f"scenario: demand {t_in:.1f} N·m"
+    assert close(out["iceTorqueRequest"], ice_max), f"no boost: engine {out['iceTorqueRequest']!r}, expected {ice_max}"
+    if soc < 0.5:
+        assert out["mgTorqueRequest"] < 0, f"no boost, SOC {soc}: MG {out['mgTorqueRequest']!r} must keep charging"
+    else:
+        assert out["mgTorqueRequest"] == 0.0, f"no boost, SOC {soc}: MG {out['mgTorqueRequest']!r}, expected 0"
+
+
 @pytest.mark.parametrize("reduction", [25.0, 1000.0])
 def test_torque_reduction_comes_off_the_engine(make_controller, reduction):
     """torqueReductionRequest during a shift lowers the engine torque request by that much (to 0
