@@ -214,6 +214,9 @@ pub struct CycleResult {
     pub k_spans_both_signs: bool,
     /// Whole-cycle FC of a hot-start run (thermal model only), l/100 km.
     pub hot_fc: Option<f64>,
+    /// Battery energy change over the key-off soaks, Wh (outside every phase: the FMU keeps
+    /// drawing its fixed `battery.auxiliaryPower` while the key is off).
+    pub key_off_delta_e_wh: Option<f64>,
     pub duration: f64,
 }
 
@@ -358,7 +361,16 @@ fn run_cycle(
         serde_json::to_string_pretty(&summary.json)? + "\n",
     )?;
 
+    let soaks: Vec<f64> = def
+        .key_off
+        .iter()
+        .filter(|(_, b)| *b <= duration + 1e-9)
+        .map(|&(a, b)| Stretch::of(nominal, a, b).delta_e_wh)
+        .collect();
+    let key_off_delta_e_wh = (!soaks.is_empty()).then(|| soaks.iter().sum());
+
     Ok(CycleResult {
+        key_off_delta_e_wh,
         def,
         start_note,
         phases,

@@ -87,6 +87,7 @@ impl Report<'_> {
                     "whole": phase_json(&c.whole),
                     "phases": c.phases.iter().map(phase_json).collect::<Vec<_>>(),
                     "hot_start_l_per_100km": c.hot_fc.map_or(Json::Null, num),
+                    "key_off_battery_delta_E_Wh": c.key_off_delta_e_wh.map_or(Json::Null, num),
                     "cold_start_penalty_percent": c.hot_fc.map_or(Json::Null, |h| num(100.0 * (c.whole.stretch.fc() / h - 1.0))),
                     "cold_start_penalty_definition": "measured l/100 km of the cold-start run over the hot-start run (same ambient, same start SOC, no charge correction), minus 1",
                 })
@@ -179,6 +180,15 @@ impl Report<'_> {
                     p.correction.fc,
                     co2(p.correction.fc),
                     p.fc_fixed_efficiency
+                );
+            }
+        }
+        for c in self.cycles {
+            if let Some(e) = c.key_off_delta_e_wh {
+                let _ = writeln!(
+                    m,
+                    "\n{}: the battery changed by {e:+.1} Wh during the key-off soak (outside every phase): the vehicle FMU draws its fixed `battery.auxiliaryPower` with the key off too, which a real key-off would not; the next phase starts with that much less charge.",
+                    c.def.title
                 );
             }
         }

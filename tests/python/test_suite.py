@@ -235,6 +235,12 @@ def test_ftp75_soak_keeps_the_engine_off_and_burns_no_fuel(full_suite):
     assert np.all(np.abs(run["vehicleSpeed"][soak]) < 0.01)
     fuel = run["fuelMass"][soak]
     assert fuel.max() - fuel.min() == 0.0
+    # The FMU still draws battery.auxiliaryPower (a fixed parameter) during the soak: the suite
+    # reports it, and it is the whole battery change of the soak, 600 s of that load at least.
+    s, _ = full_suite
+    ftp = next(c for c in s["cycles"] if c["cycle"] == "ftp75")
+    aux_wh = 400.0 * 600.0 / 3600.0  # default-suv.json: battery.auxiliaryPower 400 W
+    assert -1.2 * aux_wh < ftp["key_off_battery_delta_E_Wh"] <= -aux_wh + 1.0, ftp["key_off_battery_delta_E_Wh"]
 
 
 def test_cold_start_uses_the_thermal_model_when_the_fmu_has_one(full_suite):
