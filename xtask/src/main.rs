@@ -15,6 +15,7 @@ mod packaged;
 mod platforms;
 mod resources;
 mod run;
+mod shiftcal;
 mod ssp;
 mod ssv;
 mod test;
@@ -45,6 +46,14 @@ commands:
                   (default 60); installs nightly and cargo-fuzz when missing
   bench [WHICH]   dist, then the benchmarks: examples/bench_inprocess.rs (release)
                   and tests/python/bench_fmpy.py; WHICH = inprocess | fmpy runs one only
+  shiftmap [--host] [OPTIONS]
+                  dist, then the shift map (tools/shiftcal): every shift type, gear pair, load
+                  and speed on the HybridVehicle; out/shiftmap/shiftmap.csv, heat-map PNGs and
+                  the worst cases. --host: linux64-only dist; --help: the tool's options
+  calibrate [--host] [--bench] [OPTIONS]
+                  dist, then the seeded shift calibration search on Dask (tools/shiftcal):
+                  out/calibrate/calibration.json (a --params file for `run`), before_after.md,
+                  pareto.png; --bench: 1,000 trials x 12 points on 1 and 2 workers
   venv            create/update the Python venv .venv from tests/python/requirements.txt
   help            print this text
 ";
@@ -79,6 +88,8 @@ fn main() -> ExitCode {
                 return ExitCode::from(2);
             }
         },
+        ("shiftmap", args) => shiftcal::run("shiftmap", args),
+        ("calibrate", args) => shiftcal::run("calibrate", args),
         ("run", args) => match run::parse(args) {
             Ok(opts) => run::run(&opts),
             Err(message) => {

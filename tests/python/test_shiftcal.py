@@ -1,0 +1,250 @@
+"""The shift calibration workbench (tools/shiftcal; issue 11, sections 3 and 4).
+
+* Case generation: the shift map holds the four shift types x every single-step pair and the
+  one-element skips x loads x speeds, each in its direction, with no duplicates.
+* Objective: the shift cost at the targets is exactly 3 (each normalized term 1), each hard
+  failure adds the penalty, the Pareto front of a known point set.
+* Model description: the search space comes from the FMU's tunable parameters (bounds inside
+  their declared ranges, the metric-defining parameters never searched) and the HybridVehicle
+  -> Gearbox name mapping hits a Gearbox parameter of the same range for every one of them.
+* Rig: a replayed shift gives the same metrics twice, and a tunable parameter set before the
+  replay takes effect (the torque phase lasts the set time).
+* JSON round trip: the written calibration is accepted by both FMUs as start values and read
+  back unchanged; an out-of-range value is refused.
+* Search: a seeded run on a LocalCluster of 2 workers lowers the objective of a deliberately
+  bad start calibration by at least 30 %, and gives the same trials as the same run without
+  Dask (reproducible whatever the worker count).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+
+import pytest
+
+from conftest import PROJECT_ROOT, require_fmu
+
+sys.path.insert(0, str(PROJECT_ROOT / "tools"))
+
+from shiftcal import calibrate, cases, model, objective  # noqa: E402
+from shiftcal.cases import ShiftCase, ShiftKind  # noqa: E402
+from shiftcal.rig import HybridRig  # noqa: E402
+
+BAD_START = {  # slow fill, long torque phase and end ramp, a harsh inertia phase
+    "gearbox.shift.fillPulseCurrent": 2.0,
+    "gearbox.shift.fillHoldTime": 0.3,
+    "gearbox.shift.torquePhaseTime": 0.6,
+    "gearbox.shift.inertiaPhaseMargin": 3.0,
+    "gearbox.shift.endTime": 0.4,
+}
+
+
+@pytest.fixture(scope="module")
+def hv_fmu():
+    return require_fmu("HybridVehicle")
+
+
+@pytest.fixture(scope="module")
+def hv_info(hv_fmu):
+    return model.ModelInfo(hv_fmu)
+
+
+@pytest.fixture(scope="module")
+def vehicle_params():
+    return json.loads((PROJECT_ROOT / "data/vehicles/default-suv.json").read_text())["parameters"]
+
+
+# ----------------------------------------------------------------------------------------------
+# cases
+
+
+def test_shift_map_cases_cover_the_issue_map():
+    all_cases = cases.shift_map_cases()
+    assert len(all_cases) == 4 * 8 * len(cases.LOADS) * len(cases.SPEED_LEVELS_RPM) == 480
+    assert len({c.key for c in all_cases}) == len(all_cases)
+    for kind in ShiftKind:
+        pairs = {(c.from_gear, c.to_gear) for c in all_cases if c.kind is kind}
+        singles = {(g, g + 1) for g in range(1, 6)}
+        skips = {(2, 4), (3, 5), (4, 6)}
+        expected = singles | skips
+        if not kind.upshift:
+            expected = {(b, a) for a, b in expected}
+        assert pairs == expected, kind
+    assert {c.load for c in all_cases} == {0.0, 0.25, 0.5, 0.75, 1.0}
+    # Every pair stays below the engine's 6500 rpm limit at the high level in the lower gear.
+    ratios = {1: 3.53, 2: 2.14, 3: 1.475, 4: 1.156, 5: 0.867, 6: 0.677}
+    for c in all_cases:
+        low_gear = min(c.from_gear, c.to_gear)
+        rpm = c.engine_rpm_in_higher_gear * ratios[low_gear] / ratios[c.higher_gear]
+        assert rpm < 6000.0, c.key
+
+
+def test_shift_case_refuses_inconsistent_cases():
+    with pytest.raises(ValueError):
+        ShiftCase(ShiftKind.POWER_ON_UP, 3, 2, 0.5, "low")
+    with pytest.raises(ValueError):
+        ShiftCase(ShiftKind.COAST_DOWN, 3, 2, 1.5, "low")
+    with pytest.raises(ValueError):
+        ShiftCase(ShiftKind.COAST_DOWN, 3, 2, 0.5, "fast")
+    c = ShiftCase(ShiftKind.COAST_DOWN, 5, 3, 0.25, "high")
+    assert ShiftCase.from_dict(c.as_dict()) == c
+
+
+# ----------------------------------------------------------------------------------------------
+# objective
+
+
+def _metrics(**kw) -> dict:
+    m = {"lastShiftDuration": 1.0, "lastShiftPeakJerk": 10.0, "lastShiftFlare": 200.0 / objective.RPM,
+         "lastShiftTieUp": False, "lastShiftVdv": 0.5, "locks": 1, "completed": True}
+    m.update(kw)
+    return m
+
+
+def test_shift_cost_is_one_per_term_at_the_targets_and_penalizes_failures():
+    assert objective.shift_cost(_metrics()) == pytest.approx(3.0, rel=1e-12)
+    assert objective.shift_cost(_metrics(lastShiftDuration=2.0)) == pytest.approx(6.0, rel=1e-12)
+    assert objective.shift_cost(_metrics(lastShiftTieUp=True)) == pytest.approx(3.0 + objective.PENALTY)
+    assert objective.shift_cost(_metrics(locks=2)) == pytest.approx(3.0 + objective.PENALTY)
+    # Not completed: counted at the rig's timeout, plus the penalty.
+    undone = _metrics(completed=False, lastShiftDuration=math.inf)
+    assert objective.shift_cost(undone) == pytest.approx(
+        (objective.SHIFT_TIMEOUT / 1.0) ** 2 + 2.0 + objective.PENALTY)
+    assert objective.objective([_metrics(), _metrics(locks=0)]) == pytest.approx(3.0 + objective.PENALTY / 2)
+
+
+def test_checks_judge_jerk_only_at_part_load():
+    part = ShiftCase(ShiftKind.POWER_ON_UP, 1, 2, 0.5, "low")
+    full = ShiftCase(ShiftKind.POWER_ON_UP, 1, 2, 1.0, "low")
+    harsh = _metrics(lastShiftPeakJerk=30.0)
+    assert objective.checks(part, harsh)["jerk_ok"] is False and not objective.checks(part, harsh)["pass"]
+    assert objective.checks(full, harsh)["jerk_ok"] is None and objective.checks(full, harsh)["pass"]
+    assert objective.checks(part, _metrics(lastShiftDuration=1.001))["duration_ok"] is False
+
+
+def test_pareto_front_of_a_known_set():
+    pts = [(1.0, 5.0), (2.0, 2.0), (1.5, 6.0), (3.0, 1.0), (2.5, 2.5), (1.0, 4.0)]
+    assert objective.pareto_front(pts) == [5, 1, 3]
+
+
+# ----------------------------------------------------------------------------------------------
+# model description
+
+
+def test_search_space_comes_from_the_tunable_parameters(hv_info):
+    config = json.loads(calibrate.DEFAULT_SPACE.read_text())
+    dims = calibrate.search_space(hv_info, config, {})
+    tunables = {v.name: v for v in hv_info.tunable_parameters()}
+    assert {"gearbox.shift.fillPulseTime", "gearbox.shift.torquePhaseTime",
+            "gearbox.shift.torqueReductionFraction"} <= {d.name for d in dims}
+    for d in dims:
+        v = tunables[d.name]
+        assert v.min <= d.low < d.high <= v.max, d
+        assert d.start == v.start
+    # The parameters that define the metrics are never searched.
+    names = {d.name for d in dims}
+    assert "gearbox.shift.jerkFilterTimeConstant" not in names
+    assert "gearbox.shift.tieUpCapacityRatio" not in names
+    with pytest.raises(ValueError, match="not a tunable"):
+        calibrate.search_space(hv_info, {**config, "bounds": {"noSuchParameter": [0, 1]}}, {})
+
+
+def test_vehicle_to_gearbox_name_mapping(hv_info):
+    gb = model.ModelInfo(require_fmu("Gearbox"))
+    shift = [v for v in hv_info.tunable_parameters() if v.name.startswith("gearbox.shift.")]
+    assert shift
+    for v in shift:
+        g = gb[model.to_gearbox_name(v.name)]
+        assert (g.variability, g.min, g.max, g.start, g.unit) == (v.variability, v.min, v.max, v.start, v.unit)
+        assert model.to_vehicle_name(g.name) == v.name
+    with pytest.raises(ValueError):
+        model.to_gearbox_name("vehicle.mass")
+
+
+# ----------------------------------------------------------------------------------------------
+# rig and JSON
+
+
+def test_rig_replays_a_shift_with_the_set_tunables(hv_fmu, vehicle_params):
+    rig = HybridRig(hv_fmu, vehicle_params)
+    try:
+        c = ShiftCase(ShiftKind.POWER_ON_UP, 2, 3, 0.5, "medium")
+        a, b = rig.shift(c), rig.shift(c)
+        assert a == b and a["completed"] and a["locks"] == 1
+        slow = rig.shift(c, {"gearbox.shift.torquePhaseTime": 0.45})
+        assert slow["lastShiftTorquePhaseTime"] == pytest.approx(0.45, abs=1e-9)
+        assert a["lastShiftTorquePhaseTime"] == pytest.approx(0.2, abs=1e-9)
+        assert rig.shift(c) == a  # the replay restores the state: nothing carries over
+    finally:
+        rig.close()
+
+
+def test_calibration_json_round_trip(tmp_path, hv_fmu, hv_info, vehicle_params):
+    values = {"gearbox.shift.fillPulseTime": 0.05, "gearbox.shift.torquePhaseTime": 0.27,
+              "gearbox.shift.torqueReductionFraction": 0.33}
+    base_file = PROJECT_ROOT / "data/vehicles/default-suv.json"
+    doc = calibrate.calibration_document(values, base_file, vehicle_params, hv_info, 9.0, 6.0)
+    path = tmp_path / "calibration.json"
+    path.write_text(json.dumps(doc))
+    back = json.loads(path.read_text())
+    assert back["calibrated"] == values
+    assert back["parameters"] == {**vehicle_params, **values}
+    # The HybridVehicle takes `parameters` as start values (all of them: the drive-cycle file).
+    rig = HybridRig(hv_fmu, back["parameters"])
+    try:
+        rig._start({"vehicle.speedStart": 10.0, "gearDemand": 2})
+        for n, x in values.items():
+            assert rig.get(n) == x
+    finally:
+        rig.close()
+    # The Gearbox takes `gearboxParameters`.
+    gb = HybridRig.__new__(HybridRig)  # only the FMU plumbing, no HybridVehicle set-up
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+    gb_path = require_fmu("Gearbox")
+    info = model.ModelInfo(gb_path)
+    gb.info, gb._vr = info, {n: v.value_reference for n, v in info.variables.items()}
+    unzip = extract(str(gb_path))
+    gb.fmu = FMU2Slave(guid=info.md.guid, unzipDirectory=unzip,
+                       modelIdentifier=info.md.coSimulation.modelIdentifier, instanceName="gb")
+    gb.fmu.instantiate()
+    try:
+        gb.set(back["gearboxParameters"])
+        gb.fmu.setupExperiment(startTime=0.0)
+        gb.fmu.enterInitializationMode()
+        gb.fmu.exitInitializationMode()
+        for n, x in values.items():
+            assert gb.get(model.to_gearbox_name(n)) == x
+    finally:
+        gb.fmu.terminate()
+        gb.fmu.freeInstance()
+    with pytest.raises(ValueError, match="outside its range"):
+        calibrate.calibration_document({"gearbox.shift.fillPulseTime": 7.0}, base_file,
+                                       vehicle_params, hv_info, 1.0, 1.0)
+
+
+# ----------------------------------------------------------------------------------------------
+# the search
+
+
+def test_small_seeded_search_lowers_a_bad_objective(hv_fmu, hv_info, vehicle_params):
+    config = json.loads(calibrate.DEFAULT_SPACE.read_text())
+    dims = calibrate.search_space(hv_info, config, BAD_START)
+    points = cases.CALIBRATION_POINTS[::3]  # one of each shift type
+    parameters = {**vehicle_params, **BAD_START}
+
+    def run(workers: int) -> calibrate.SearchResult:
+        ev = calibrate.Evaluator(hv_fmu, parameters, points, workers, None)
+        try:
+            return calibrate.search(ev, dims, 97, seed=7, batch=16, progress=False)
+        finally:
+            ev.close()
+
+    res = run(2)
+    start, best = res.values[0][0], res.values[res.best][0]
+    assert res.trials[0] == {d.name: d.start for d in dims}
+    assert best <= 0.7 * start, f"objective {start:.3f} -> {best:.3f}: less than 30 % lower"
+    again = run(0)  # in-process, no Dask: the same seed gives the same trials and values
+    assert again.trials == res.trials and again.values == res.values
