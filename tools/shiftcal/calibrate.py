@@ -19,8 +19,9 @@
   ``calibrated`` holds the searched values alone under HybridVehicle names and
   ``gearboxParameters`` the same under Gearbox names), ``before_after.md`` (the metrics table),
   ``trials.csv`` and ``pareto.png``.
-* ``--bench``: the benchmark of issue 11 (1,000 trials x 12 points on a LocalCluster of 1 and of
-  2 workers): shifts per second per core and the speed-up, in ``bench.json``.
+* ``--bench``: the benchmark of issue 11 (1,000 trials x 12 points = 12,000 shifts, in this
+  process without Dask, then on a LocalCluster of 1 and of 2 workers): shifts per second per
+  core and the speed-up from 1 to 2 workers, with the load average, in ``bench.json``.
 """
 
 from __future__ import annotations
@@ -313,9 +314,10 @@ def run_bench(args: argparse.Namespace, parameters: dict[str, Any], dims: list[D
     report: dict[str, Any] = {"trials": n_trials, "points": len(points), "shifts": n_trials * len(points),
                               "batch": args.batch, "cpu_count": os.cpu_count(),
                               "loadavg_before": load_before, "runs": []}
-    for workers in (1, 2):
+    # 0: the same search in this process without Dask (the simulation's own speed).
+    for workers in (0, 1, 2):
         t0 = time.perf_counter()
-        ev = Evaluator(args.fmu, parameters, points, workers, args.scheduler)
+        ev = Evaluator(args.fmu, parameters, points, workers, None)  # never --scheduler: a LocalCluster
         ev.warm_up()
         setup = time.perf_counter() - t0
         try:
@@ -327,13 +329,14 @@ def run_bench(args: argparse.Namespace, parameters: dict[str, Any], dims: list[D
         shifts = n_trials * len(points)
         run = {"workers": workers, "setup_s": round(setup, 2), "search_s": round(res.wall, 2),
                "total_s": round(total, 2), "shifts_per_s": round(shifts / res.wall, 1),
-               "shifts_per_s_per_core": round(shifts / res.wall / workers, 1),
+               "shifts_per_s_per_core": round(shifts / res.wall / max(workers, 1), 1),
                "best_objective": values_best(res)}
         report["runs"].append(run)
-        print(f"{workers} worker(s): {shifts} shifts, search {res.wall:.1f} s (+{setup:.1f} s cluster "
+        who = "in-process, no Dask" if workers == 0 else f"LocalCluster of {workers} worker(s)"
+        print(f"{who}: {shifts} shifts, search {res.wall:.1f} s (+{setup:.1f} s cluster "
               f"start and warm-up), {run['shifts_per_s']} shifts/s, {run['shifts_per_s_per_core']} "
               f"shifts/s per core, best objective {run['best_objective']:.4g}")
-    r1, r2 = report["runs"]
+    _, r1, r2 = report["runs"]
     report["speedup_1_to_2"] = round(r1["search_s"] / r2["search_s"], 2)
     report["loadavg_after"] = os.getloadavg()
     print(f"speed-up 1 -> 2 workers: {report['speedup_1_to_2']}x; load average before "
