@@ -92,6 +92,18 @@ def test_shift_case_refuses_inconsistent_cases():
     assert ShiftCase.from_dict(c.as_dict()) == c
 
 
+def test_chosen_cases_load_from_json(tmp_path):
+    chosen = [cases.CALIBRATION_POINTS[6], cases.CALIBRATION_POINTS[0]]
+    path = tmp_path / "cases.json"
+    path.write_text(json.dumps([c.as_dict() for c in chosen]))
+    assert cases.load_cases(str(path)) == chosen
+    assert len(cases.load_cases("map")) == 480
+    path.write_text(json.dumps([{"kind": "power-on upshift", "from_gear": 2, "to_gear": 1,
+                                 "load": 0.5, "speed": "low"}]))
+    with pytest.raises(ValueError, match="not valid"):
+        cases.load_cases(str(path))
+
+
 # ----------------------------------------------------------------------------------------------
 # objective
 

@@ -5,7 +5,7 @@
   torque-reduction fraction, downshift slip fraction, and any slip target or gain the FMU
   declares), bounds from the modelDescription, narrowed by the file.
 * **Operating points**: :data:`shiftcal.cases.CALIBRATION_POINTS` (12, three per shift type),
-  or ``--points N`` of them.
+  the first ``--points N`` of them, or a chosen set (``--cases FILE``, or ``--cases map``).
 * **Objective**: :func:`shiftcal.objective.objective` (mean shift cost; its docstring defines
   it). ``--objectives 2`` searches the two-objective view instead (mean duration against mean
   peak jerk, or VDV with ``--comfort vdv``) with NSGA-II; the Pareto front of every evaluated
@@ -39,7 +39,7 @@ from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 from . import parallel
-from .cases import CALIBRATION_POINTS, ShiftCase
+from .cases import CALIBRATION_POINTS, ShiftCase, load_cases
 from .model import ModelInfo, to_gearbox_name
 from .objective import Targets, checks, duration_of, flare_rpm, objective, pareto_front, shift_cost, two_objectives
 from .shiftmap import DEFAULT_FMU, DEFAULT_VEHICLE, ROOT, add_common, load_parameters
@@ -82,7 +82,10 @@ def search_space(info: ModelInfo, config: Mapping[str, Any], start: Mapping[str,
             b_lo, b_hi = bounds[name[len(prefix):]]
             lo, hi = max(lo, float(b_lo)), min(hi, float(b_hi))
         if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-            raise ValueError(f"search space: {name} needs finite bounds low < high, got [{lo}, {hi}]")
+            # A new parameter without a declared range: searched only once search.json bounds it.
+            print(f"search space: {name} skipped: no finite bounds low < high ([{lo}, {hi}]); "
+                  f"give them in the search configuration's \"bounds\"", file=sys.stderr)
+            continue
         s = float(start.get(name, v.start))
         dims.append(Dimension(name, lo, hi, min(max(s, lo), hi)))
     if not dims:
@@ -117,9 +120,20 @@ class Evaluator:
                    for i in range(0, len(trials), TRIALS_PER_TASK)]
         return [r for f in futures for r in f.result()]
 
+    def cpu_seconds(self) -> float:
+        """CPU time used so far by the processes that simulate (the workers, or this one)."""
+        if self.client is None:
+            return _cpu_seconds()
+        return sum(self.client.run(_cpu_seconds).values())
+
     def close(self) -> None:
         if self.client is not None:
             parallel.close(self.client)
+
+
+def _cpu_seconds() -> float:
+    t = os.times()
+    return t.user + t.system
 
 
 def _warm(blob: parallel.FmuBlob, parameters: Mapping[str, Any], cases: Sequence[dict]) -> None:
@@ -184,11 +198,13 @@ def search(evaluate: Callable[[Sequence[Mapping[str, float]]], list[list[dict]]]
         to_params = lambda x: {d.name: float(lo[k] + span[k] * x[k]) for k, d in enumerate(dims)}  # noqa: E731
         first = True
         while len(trials) < n_trials:
-            n = es.population_size
-            xs = [es.ask() for _ in range(n)]
-            params = ([start] if first else []) + [to_params(x) for x in xs]
+            # Exactly n_trials: a last, partial generation is evaluated but not told.
+            n = min(es.population_size, n_trials - len(trials) - (1 if first else 0))
+            xs = [es.ask() for _ in range(es.population_size)]
+            params = ([start] if first else []) + [to_params(x) for x in xs[:n]]
             vs = record(params, evaluate(params))
-            es.tell([(x, v[0]) for x, v in zip(xs, vs[1:] if first else vs)])
+            if n == es.population_size:
+                es.tell([(x, v[0]) for x, v in zip(xs, vs[1:] if first else vs)])
             first = False
     else:
         import optuna
@@ -274,6 +290,9 @@ def pareto_plot(result: SearchResult, comfort: str, path: Path) -> list[int]:
             label="Pareto front")
     ax.plot(*pts[0], "s", color="C3", ms=9, label="start calibration")
     ax.plot(*pts[result.best], "*", color="C2", ms=14, label="best objective")
+    # The front and its neighbourhood, not the far outliers of the first generations.
+    top = max(pts[i][1] for i in front)
+    ax.set_ylim(0.0, min(max(p[1] for p in pts), 3.0 * top) * 1.05)
     ax.set_xlabel("mean shift duration s")
     ax.set_ylabel("mean peak jerk m/s³" if comfort == "jerk" else "mean VDV m/s^1.75")
     ax.set_title(f"Shift time against {comfort}: {len(pts)} calibrations, {len(front)} on the front")
@@ -321,8 +340,10 @@ def run_bench(args: argparse.Namespace, parameters: dict[str, Any], dims: list[D
         ev.warm_up()
         setup = time.perf_counter() - t0
         try:
+            cpu0, client0 = ev.cpu_seconds(), time.process_time()
             res = search(ev, dims, n_trials, args.seed, args.batch, progress=not args.no_progress,
                          method=args.method, sigma0=args.sigma)
+            cpu, client_cpu = ev.cpu_seconds() - cpu0, time.process_time() - client0
         finally:
             ev.close()
         total = time.perf_counter() - t0
@@ -330,12 +351,18 @@ def run_bench(args: argparse.Namespace, parameters: dict[str, Any], dims: list[D
         run = {"workers": workers, "setup_s": round(setup, 2), "search_s": round(res.wall, 2),
                "total_s": round(total, 2), "shifts_per_s": round(shifts / res.wall, 1),
                "shifts_per_s_per_core": round(shifts / res.wall / max(workers, 1), 1),
+               # Independent of what else runs on the machine: shifts per CPU second of the
+               # simulating processes, and the CPU time of this (the optimizer's) process.
+               "simulating_cpu_s": round(cpu, 2), "shifts_per_cpu_s": round(shifts / cpu, 1),
+               "optimizer_process_cpu_s": round(client_cpu, 2),
                "best_objective": values_best(res)}
         report["runs"].append(run)
         who = "in-process, no Dask" if workers == 0 else f"LocalCluster of {workers} worker(s)"
         print(f"{who}: {shifts} shifts, search {res.wall:.1f} s (+{setup:.1f} s cluster "
               f"start and warm-up), {run['shifts_per_s']} shifts/s, {run['shifts_per_s_per_core']} "
-              f"shifts/s per core, best objective {run['best_objective']:.4g}")
+              f"shifts/s per core ({run['shifts_per_cpu_s']} per CPU second of the simulating "
+              f"processes; optimizer process {client_cpu:.1f} s CPU), best objective "
+              f"{run['best_objective']:.4g}")
     _, r1, r2 = report["runs"]
     report["speedup_1_to_2"] = round(r1["search_s"] / r2["search_s"], 2)
     report["loadavg_after"] = os.getloadavg()
@@ -357,6 +384,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--trials", type=int, help="calibrations to evaluate (default 200; --bench 1000)")
     p.add_argument("--points", type=int, default=len(CALIBRATION_POINTS),
                    help=f"use the first N of the {len(CALIBRATION_POINTS)} calibration points")
+    p.add_argument("--cases", help="the operating points instead: a JSON list of cases, or `map` "
+                                   "for all 480 (shiftcal.cases.load_cases)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--batch", type=int, default=32, help="trials asked per optimizer round")
     p.add_argument("--objectives", type=int, choices=(1, 2), default=1)
@@ -386,7 +415,10 @@ def main(argv: list[str] | None = None) -> int:
     if a.bench:
         return run_bench(a, parameters, dims)
 
-    points = CALIBRATION_POINTS[:a.points]
+    try:
+        points = load_cases(a.cases) if a.cases else CALIBRATION_POINTS[:a.points]
+    except (OSError, ValueError) as e:
+        raise SystemExit(f"--cases: {e}") from None
     print(f"searching {len(dims)} parameters over {len(points)} operating points, {a.trials} trials, "
           f"seed {a.seed}, " + (f"scheduler {a.scheduler}" if a.scheduler else f"LocalCluster of {a.workers}"))
     for d in dims:

@@ -130,3 +130,21 @@ CALIBRATION_POINTS = [
     ShiftCase(ShiftKind.COAST_DOWN, 4, 3, 0.5, "medium"),
     ShiftCase(ShiftKind.COAST_DOWN, 5, 3, 0.0, "low"),
 ]
+
+
+def load_cases(path: str) -> list[ShiftCase]:
+    """``map``: every case of the map; else a JSON file holding a list of cases, each
+    ``{"kind": "power-on downshift", "from_gear": 3, "to_gear": 2, "load": 0.5,
+    "speed": "medium"}`` (kind: a :class:`ShiftKind` value; speed: low, medium or high)."""
+    import json
+    from pathlib import Path
+
+    if path == "map":
+        return shift_map_cases()
+    data = json.loads(Path(path).read_text())
+    if not isinstance(data, list) or not data:
+        raise ValueError(f"{path}: expected a non-empty JSON list of cases")
+    try:
+        return [ShiftCase.from_dict(d) for d in data]
+    except (KeyError, TypeError, ValueError) as e:
+        raise ValueError(f"{path}: a case is not valid ({e}); {load_cases.__doc__}") from None
