@@ -79,7 +79,8 @@ def connect(scheduler: str | None, workers: int):
     if scheduler:
         client = Client(scheduler)
         from distributed.diagnostics.plugin import UploadDirectory
-        client.register_plugin(UploadDirectory(str(PACKAGE_DIR), update_path=True))
+        # "all": the scheduler unpickles the task graph too, so it needs the package as well.
+        client.register_plugin(UploadDirectory(str(PACKAGE_DIR), update_path=True, mode="all"))
         return client
     # Worker processes import this package by name: make sure they find it.
     tools = str(PACKAGE_DIR.parent)
