@@ -333,8 +333,10 @@ def run_bench(args: argparse.Namespace, parameters: dict[str, Any], dims: list[D
     report: dict[str, Any] = {"trials": n_trials, "points": len(points), "shifts": n_trials * len(points),
                               "batch": args.batch, "cpu_count": os.cpu_count(),
                               "loadavg_before": load_before, "runs": []}
-    # 0: the same search in this process without Dask (the simulation's own speed).
-    for workers in (0, 1, 2):
+    # 0: the same search in this process without Dask (the simulation's own speed). With
+    # --repeat R the three configurations alternate R times and the fastest of each counts (the
+    # machine may be shared: the others' load only ever slows a run down).
+    for workers in [w for _ in range(args.repeat) for w in (0, 1, 2)]:
         t0 = time.perf_counter()
         ev = Evaluator(args.fmu, parameters, points, workers, None)  # never --scheduler: a LocalCluster
         ev.warm_up()
@@ -356,6 +358,7 @@ def run_bench(args: argparse.Namespace, parameters: dict[str, Any], dims: list[D
                "simulating_cpu_s": round(cpu, 2), "shifts_per_cpu_s": round(shifts / cpu, 1),
                "optimizer_process_cpu_s": round(client_cpu, 2),
                "best_objective": values_best(res)}
+        run["loadavg_1min"] = round(os.getloadavg()[0], 2)
         report["runs"].append(run)
         who = "in-process, no Dask" if workers == 0 else f"LocalCluster of {workers} worker(s)"
         print(f"{who}: {shifts} shifts, search {res.wall:.1f} s (+{setup:.1f} s cluster "
@@ -363,8 +366,15 @@ def run_bench(args: argparse.Namespace, parameters: dict[str, Any], dims: list[D
               f"shifts/s per core ({run['shifts_per_cpu_s']} per CPU second of the simulating "
               f"processes; optimizer process {client_cpu:.1f} s CPU), best objective "
               f"{run['best_objective']:.4g}")
-    _, r1, r2 = report["runs"]
+    fastest = {w: min((r for r in report["runs"] if r["workers"] == w), key=lambda r: r["search_s"])
+               for w in (0, 1, 2)}
+    report["fastest"] = fastest
+    r1, r2 = fastest[1], fastest[2]
     report["speedup_1_to_2"] = round(r1["search_s"] / r2["search_s"], 2)
+    if args.repeat > 1:
+        for w, r in fastest.items():
+            print(f"fastest with {w} worker(s): search {r['search_s']} s, {r['shifts_per_s_per_core']} "
+                  f"shifts/s per core")
     report["loadavg_after"] = os.getloadavg()
     print(f"speed-up 1 -> 2 workers: {report['speedup_1_to_2']}x; load average before "
           f"{load_before[0]:.2f}, after {report['loadavg_after'][0]:.2f} ({os.cpu_count()} cores)")
@@ -398,6 +408,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--start", type=Path, help="start calibration JSON (default: the vehicle file's values)")
     p.add_argument("--out", type=Path, default=ROOT / "out" / "calibrate")
     p.add_argument("--bench", action="store_true", help="the search benchmark (1 and 2 workers)")
+    p.add_argument("--repeat", type=int, default=1, help="--bench: alternate the runs this often")
     a = p.parse_args(argv)
     a.trials_given = a.trials is not None
     a.trials = a.trials if a.trials is not None else 200
