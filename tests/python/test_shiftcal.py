@@ -30,7 +30,7 @@ sys.path.insert(0, str(PROJECT_ROOT / "tools"))
 
 from shiftcal import calibrate, cases, model, objective  # noqa: E402
 from shiftcal.cases import ShiftCase, ShiftKind  # noqa: E402
-from shiftcal.rig import HybridRig  # noqa: E402
+from shiftcal.rig import FmuSession, HybridRig  # noqa: E402
 
 BAD_START = {  # slow fill, long torque phase and end ramp, a harsh inertia phase
     "gearbox.shift.fillPulseCurrent": 2.0,
@@ -206,32 +206,19 @@ def test_calibration_json_round_trip(tmp_path, hv_fmu, hv_info, vehicle_params):
     # The HybridVehicle takes `parameters` as start values (all of them: the drive-cycle file).
     rig = HybridRig(hv_fmu, back["parameters"])
     try:
-        rig._start({"vehicle.speedStart": 10.0, "gearDemand": 2})
+        rig.initialize({"vehicle.speedStart": 10.0, "gearDemand": 2})
         for n, x in values.items():
             assert rig.get(n) == x
     finally:
         rig.close()
     # The Gearbox takes `gearboxParameters`.
-    gb = HybridRig.__new__(HybridRig)  # only the FMU plumbing, no HybridVehicle set-up
-    from fmpy import extract
-    from fmpy.fmi2 import FMU2Slave
-    gb_path = require_fmu("Gearbox")
-    info = model.ModelInfo(gb_path)
-    gb.info, gb._vr = info, {n: v.value_reference for n, v in info.variables.items()}
-    unzip = extract(str(gb_path))
-    gb.fmu = FMU2Slave(guid=info.md.guid, unzipDirectory=unzip,
-                       modelIdentifier=info.md.coSimulation.modelIdentifier, instanceName="gb")
-    gb.fmu.instantiate()
+    gb = FmuSession(require_fmu("Gearbox"), back["gearboxParameters"], name="gb")
     try:
-        gb.set(back["gearboxParameters"])
-        gb.fmu.setupExperiment(startTime=0.0)
-        gb.fmu.enterInitializationMode()
-        gb.fmu.exitInitializationMode()
+        gb.initialize()
         for n, x in values.items():
             assert gb.get(model.to_gearbox_name(n)) == x
     finally:
-        gb.fmu.terminate()
-        gb.fmu.freeInstance()
+        gb.close()
     with pytest.raises(ValueError, match="outside its range"):
         calibrate.calibration_document({"gearbox.shift.fillPulseTime": 7.0}, base_file,
                                        vehicle_params, hv_info, 1.0, 1.0)

@@ -13,10 +13,12 @@
 
 from __future__ import annotations
 
+import atexit
 import hashlib
 import json
 import logging
 import os
+import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,11 +45,24 @@ class FmuBlob:
 _RIGS: dict[str, HybridRig] = {}
 
 
+@atexit.register
+def _close_rigs() -> None:
+    """Frees the worker's instances and removes its unzipped FMUs when the process ends."""
+    for rig in _RIGS.values():
+        rig.close()
+    _RIGS.clear()
+    shutil.rmtree(_folder(), ignore_errors=True)
+
+
+def _folder() -> Path:
+    return Path(tempfile.gettempdir()) / f"shiftcal-{os.getpid()}"
+
+
 def _rig(blob: FmuBlob, parameters: Mapping[str, Any]) -> HybridRig:
     key = blob.digest + json.dumps(parameters, sort_keys=True)
     rig = _RIGS.get(key)
     if rig is None:
-        folder = Path(tempfile.gettempdir()) / f"shiftcal-{os.getpid()}"
+        folder = _folder()
         folder.mkdir(exist_ok=True)
         path = folder / f"{blob.digest[:16]}.fmu"
         if not path.is_file():
@@ -87,15 +102,26 @@ def connect(scheduler: str | None, workers: int):
     paths = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
     if tools not in paths:
         os.environ["PYTHONPATH"] = os.pathsep.join([tools, *paths])
+    # A fresh scratch folder: Dask puts its worker folder first on the workers' sys.path, so a
+    # package uploaded there by an earlier run (UploadDirectory) would shadow this one.
+    scratch = tempfile.mkdtemp(prefix="shiftcal-dask-")
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR)
+                           dashboard_address=None, silence_logs=logging.ERROR,
+                           local_directory=scratch)
     client = Client(cluster)
     client._shiftcal_cluster = cluster  # closed with the client by close()
+    client._shiftcal_scratch = scratch
     return client
 
 
 def close(client) -> None:
+    """Frees the workers' instances and unzipped FMUs, then closes the client (and the
+    LocalCluster it started)."""
     cluster = getattr(client, "_shiftcal_cluster", None)
-    client.close()
+    try:
+        client.run(_close_rigs)
+    finally:
+        client.close()
     if cluster is not None:
         cluster.close()
+        shutil.rmtree(client._shiftcal_scratch, ignore_errors=True)

@@ -53,9 +53,9 @@ class RigError(RuntimeError):
     pass
 
 
-class HybridRig:
-    """A HybridVehicle instance that replays shifts. ``parameters``: start values by name
-    (the vehicle file's ``parameters``), applied before initialization."""
+class FmuSession:
+    """One co-simulation instance of an FMU through fmpy, with name-based set and get (types
+    from the modelDescription). ``parameters``: start values by name, checked to exist."""
 
     def __init__(self, fmu: Path | str, parameters: Mapping[str, Any] | None = None,
                  name: str = "shiftcal"):
@@ -69,19 +69,6 @@ class HybridRig:
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate(loggingOn=False)
         self._vr = {n: v.value_reference for n, v in self.info.variables.items()}
-        self.tunables = {v.name: v for v in self.info.tunable_parameters()}
-        self.metrics = self.info.metric_outputs()
-        self._real_metrics = [v for v in self.metrics if v.type == "Real"]
-        self._other_metrics = [v for v in self.metrics if v.type != "Real"]
-        self.states: dict[str, Prepared] = {}
-        self.ratios = {g: self._measure_ratio(g) for g in range(1, 7)}
-
-    # ----------------------------------------------------------------------------------------
-    # plumbing
-
-    def _value(self, name: str) -> Any:
-        """A parameter's value: the given start value, else the declared one."""
-        return self.parameters.get(name, self.info[name].start)
 
     def set(self, values: Mapping[str, Any]) -> None:
         reals, ints, bools = ([], []), ([], []), ([], [])
@@ -106,17 +93,45 @@ class HybridRig:
             return bool(self.fmu.getBoolean(vr)[0])
         return self.fmu.getInteger(vr)[0]
 
-    def _start(self, start_inputs: Mapping[str, Any]) -> None:
+    def initialize(self, start_inputs: Mapping[str, Any] | None = None) -> None:
+        """(Re)starts the instance at t = 0 with the parameters and ``start_inputs``."""
         self.fmu.reset()
         self.set(self.parameters)
-        self.set(start_inputs)
+        self.set(start_inputs or {})
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
 
+    def close(self) -> None:
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+        shutil.rmtree(self._unzipdir, ignore_errors=True)
+
+
+class HybridRig(FmuSession):
+    """A HybridVehicle instance that replays shifts. ``parameters``: start values by name
+    (the vehicle file's ``parameters``), applied before initialization."""
+
+    def __init__(self, fmu: Path | str, parameters: Mapping[str, Any] | None = None,
+                 name: str = "shiftcal"):
+        super().__init__(fmu, parameters, name)
+        self.tunables = {v.name: v for v in self.info.tunable_parameters()}
+        self.metrics = self.info.metric_outputs()
+        self._real_metrics = [v for v in self.metrics if v.type == "Real"]
+        self._other_metrics = [v for v in self.metrics if v.type != "Real"]
+        self.states: dict[str, Prepared] = {}
+        self.ratios = {g: self._measure_ratio(g) for g in range(1, 7)}
+
+    # ----------------------------------------------------------------------------------------
+    # plumbing
+
+    def _value(self, name: str) -> Any:
+        """A parameter's value: the given start value, else the declared one."""
+        return self.parameters.get(name, self.info[name].start)
+
     def _measure_ratio(self, gear: int) -> float:
         """Gearbox ratio of ``gear`` (input over output speed at the start, vehicle rolling)."""
-        self._start({"vehicle.speedStart": 10.0, "gearDemand": gear,
+        self.initialize({"vehicle.speedStart": 10.0, "gearDemand": gear,
                      "k0SolenoidCurrent": K0_CURRENT})
         return self.get("gearboxInputSpeed") / self.get("gearboxOutputSpeed")
 
@@ -131,9 +146,7 @@ class HybridRig:
         for p in self.states.values():
             self.fmu.freeFMUstate(p.state)
         self.states.clear()
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        shutil.rmtree(self._unzipdir, ignore_errors=True)
+        super().close()
 
     # ----------------------------------------------------------------------------------------
     # operating points and shifts
@@ -149,7 +162,7 @@ class HybridRig:
         """Sets the case's operating point up and saves the state before the demand (cached)."""
         if case.key in self.states:
             return self.states[case.key]
-        self._start({"vehicle.speedStart": self.vehicle_speed_for(case),
+        self.initialize({"vehicle.speedStart": self.vehicle_speed_for(case),
                      "gearDemand": case.from_gear, "k0SolenoidCurrent": K0_CURRENT,
                      "iceOn": True, "iceTorqueRequest": 0.0, "mgTorqueRequest": 0.0})
         t = self._run(0.0, FIRE_TIME, SETUP_STEP)
