@@ -60,7 +60,7 @@ def vehicle_params():
 # cases
 
 
-def test_shift_map_cases_cover_the_issue_map():
+def test_shift_map_cases_cover_the_issue_map(hv_fmu):
     all_cases = cases.shift_map_cases()
     assert len(all_cases) == 4 * 8 * len(cases.LOADS) * len(cases.SPEED_LEVELS_RPM) == 480
     assert len({c.key for c in all_cases}) == len(all_cases)
@@ -73,8 +73,11 @@ def test_shift_map_cases_cover_the_issue_map():
             expected = {(b, a) for a, b in expected}
         assert pairs == expected, kind
     assert {c.load for c in all_cases} == {0.0, 0.25, 0.5, 0.75, 1.0}
-    # Every pair stays below the engine's 6500 rpm limit at the high level in the lower gear.
-    ratios = {1: 3.53, 2: 2.14, 3: 1.475, 4: 1.156, 5: 0.867, 6: 0.677}
+    # Every pair stays below the engine's speed limit (ice.maxSpeed, 6500 rpm) with a margin
+    # at the high level in the lower gear, with the FMU's own ratios.
+    rig = HybridRig(hv_fmu)
+    ratios = dict(rig.ratios)
+    rig.close()
     for c in all_cases:
         low_gear = min(c.from_gear, c.to_gear)
         rpm = c.engine_rpm_in_higher_gear * ratios[low_gear] / ratios[c.higher_gear]

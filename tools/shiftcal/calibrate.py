@@ -42,7 +42,7 @@ from . import parallel
 from .cases import CALIBRATION_POINTS, ShiftCase, load_cases
 from .model import ModelInfo, to_gearbox_name
 from .objective import Targets, checks, duration_of, flare_rpm, objective, pareto_front, shift_cost, two_objectives
-from .shiftmap import DEFAULT_FMU, DEFAULT_VEHICLE, ROOT, add_common, load_parameters
+from .shiftmap import ROOT, add_common, load_parameters
 
 DEFAULT_SPACE = Path(__file__).resolve().parent / "search.json"
 TRIALS_PER_TASK = 4
