@@ -250,3 +250,19 @@ def test_small_seeded_search_lowers_a_bad_objective(hv_fmu, hv_info, vehicle_par
     assert best <= 0.7 * start, f"objective {start:.3f} -> {best:.3f}: less than 30 % lower"
     again = run(0)  # in-process, no Dask: the same seed gives the same trials and values
     assert again.trials == res.trials and again.values == res.values
+
+
+def test_two_objective_search_gives_a_front(hv_fmu, hv_info, vehicle_params):
+    dims = calibrate.search_space(hv_info, json.loads(calibrate.DEFAULT_SPACE.read_text()), {})
+    ev = calibrate.Evaluator(hv_fmu, vehicle_params, cases.CALIBRATION_POINTS[:4], 0, None)
+    try:
+        res = calibrate.search(ev, dims, 24, seed=3, batch=8, objectives=2, progress=False)
+        again = calibrate.search(ev, dims, 24, seed=3, batch=8, objectives=2, progress=False)
+    finally:
+        ev.close()
+    assert len(res.trials) == 24 and again.trials == res.trials
+    pts = [v[1:] for v in res.values]
+    front = objective.pareto_front(pts)
+    assert front
+    for i in front:  # nothing evaluated dominates a front point
+        assert not any(p[0] <= pts[i][0] and p[1] <= pts[i][1] and p != pts[i] for p in pts)

@@ -18,7 +18,8 @@
   vehicle file's with the calibrated values, so ``cargo xtask run --params`` takes it as it is;
   ``calibrated`` holds the searched values alone under HybridVehicle names and
   ``gearboxParameters`` the same under Gearbox names), ``before_after.md`` (the metrics table),
-  ``trials.csv`` and ``pareto.png``.
+  ``trials.csv`` (every trial, ``paretoFront`` marking the non-dominated ones: with
+  ``--objectives 2`` pick a trade-off there) and ``pareto.png``.
 * ``--bench``: the benchmark of issue 11 (1,000 trials x 12 points = 12,000 shifts, in this
   process without Dask, then on a LocalCluster of 1 and of 2 workers): shifts per second per
   core and the speed-up from 1 to 2 workers, with the load average, in ``bench.json``.
@@ -302,14 +303,16 @@ def pareto_plot(result: SearchResult, comfort: str, path: Path) -> list[int]:
     return front
 
 
-def write_trials(result: SearchResult, path: Path, comfort: str) -> None:
+def write_trials(result: SearchResult, path: Path, comfort: str, front: Sequence[int]) -> None:
+    """Every trial: objective, the two-objective view, on the Pareto front (1/0), values."""
+    on_front = set(front)
     with path.open("w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["trial", "objective", "meanDuration", f"mean_{comfort}",
+        w.writerow(["trial", "objective", "meanDuration", f"mean_{comfort}", "paretoFront",
                     *[d.name for d in result.dims]])
         for i, (p, r) in enumerate(zip(result.trials, result.results)):
             w.writerow([i, f"{objective(r):.6g}", *[f"{x:.6g}" for x in two_objectives(r, comfort)],
-                        *[f"{p[d.name]:.6g}" for d in result.dims]])
+                        int(i in on_front), *[f"{p[d.name]:.6g}" for d in result.dims]])
 
 
 # ----------------------------------------------------------------------------------------------
@@ -448,8 +451,8 @@ def main(argv: list[str] | None = None) -> int:
     (a.out / "calibration.json").write_text(json.dumps(doc, indent=1) + "\n")
     table = before_after_table(points, before, after, targets)
     (a.out / "before_after.md").write_text(table)
-    write_trials(res, a.out / "trials.csv", a.comfort)
     front = pareto_plot(res, a.comfort, a.out / "pareto.png")
+    write_trials(res, a.out / "trials.csv", a.comfort, front)
     print()
     print(table)
     print("calibrated values:")
