@@ -1,24 +1,35 @@
-//! Built-in pressure control of the shift elements (spec section 3, the report's figure 2.2).
+//! Built-in pressure control of the shift elements (the report's figure 2.2), closed-loop in
+//! the inertia phase as production transmission controllers do it.
 //!
 //! On a new demanded gear the control runs one transition at a time:
 //!
-//! * **Clutch-to-clutch upshift** (and coast downshift): *fill* — a current pulse fills the
-//!   oncoming element, then a lower current holds it just past the kiss point while the
-//!   off-going pressure drops to just above what it must hold; *torque phase* — the oncoming
-//!   capacity ramps to the torque it must carry in the new gear (plus a margin) while the
-//!   off-going element is released; *inertia phase* — the oncoming capacity rises further and
-//!   pulls the input to the new synchronous speed while a torque reduction is asked of the
-//!   engine; it ends when the oncoming element locks; *end* — the oncoming pressure ramps to
-//!   the hold level.
-//! * **Power-on downshift**: fill while the off-going element is brought to slip so the engine
-//!   raises the input speed (*inertia phase*); once the oncoming element is synchronous, the
-//!   *torque phase* hands the load over; then *end*.
+//! * **Oncoming-controlled shifts** — power-on and power-off upshifts, coast downshifts:
+//!   *fill* — a current pulse fills the oncoming element, then a lower current holds it until
+//!   the fill is detected (the chamber pressure reaches `fill_detection_pressure`: once the
+//!   piston rests on the plates the flow stops and the chamber pressure rises to the valve
+//!   pressure; `fill_hold_time` bounds the wait), while the off-going pressure drops to just
+//!   above what it must hold; *torque phase* — the oncoming capacity ramps to the torque it must
+//!   carry in the new gear (plus a margin) while the off-going element is released; *inertia
+//!   phase* — the oncoming capacity is set by a PI controller so that the measured input speed
+//!   tracks a target trajectory, a smooth step (zero slope at both ends) from the old to the
+//!   new synchronous speed over `inertia_phase_time`; in power-on upshifts a torque reduction
+//!   is asked of the engine; it ends when the oncoming element locks; *end* — the oncoming
+//!   pressure ramps to the hold level.
+//! * **Power-on downshift** (kickdown): fill while the off-going element is brought to just
+//!   above its share of the load; *inertia phase* — the off-going capacity is set by the PI
+//!   controller so that the engine speed rises along the target trajectory to the new
+//!   synchronous speed plus `sync_slip_offset`; *torque phase* — the oncoming capacity ramps
+//!   up while the off-going element, still speed-controlled, lets go of exactly what the
+//!   oncoming one takes over (no tie-up; the engine held above the new synchronous speed cannot
+//!   flare); the oncoming element pulls the engine down to synchronous and locks, once; *end*.
 //! * **Engagement** (from or to neutral, the transmission lock, reverse): elements not wanted
 //!   are released and the wanted ones are filled and ramped up.
 //!
-//! A shift that differs by more than one element goes through the intermediate gears. Pressure
-//! targets are capacities computed from the gear train's statics and the input torque at the
-//! start of the shift, turned into currents through each element's steady characteristic.
+//! A shift that differs by more than one element goes through the intermediate gears; the
+//! skip shifts 6↔4, 5↔3 and 4↔2 swap one element and run directly. Capacity targets are
+//! computed from the gear train's statics and the input torque at the start of the shift,
+//! turned into currents through each element's steady characteristic. The controller works on
+//! the input shaft torque [N·m] an element transmits: its gains do not depend on the load.
 
 use super::lepelletier::{Element, Gear};
 use serde::{Deserialize, Serialize};
@@ -29,17 +40,39 @@ pub struct ShiftCalibration {
     pub fill_pulse_current: f64,
     pub fill_pulse_time: f64,
     pub fill_hold_current: f64,
+    /// Longest time the fill-hold current is held when no fill is detected [s].
     pub fill_hold_time: f64,
     pub torque_phase_time: f64,
     pub torque_margin: f64,
+    /// Feedforward of the oncoming element in the inertia phase of oncoming-controlled shifts,
+    /// at the steepest point of the trajectory, as a fraction of the reference torque.
     pub inertia_phase_margin: f64,
     pub inertia_phase_timeout: f64,
     pub end_time: f64,
     pub torque_reduction_fraction: f64,
     pub min_reference_torque: f64,
+    /// Feedforward of the off-going element in the inertia phase of power-on downshifts, at the
+    /// steepest point of the trajectory, as a fraction of its share of the reference torque.
     pub downshift_slip_fraction: f64,
     pub power_on_threshold: f64,
     pub sync_speed_tolerance: f64,
+    /// Duration of the target trajectory of the input speed in the inertia phase [s].
+    pub inertia_phase_time: f64,
+    /// Proportional gain of the speed controller [N·m of input torque per rad/s].
+    pub slip_control_gain: f64,
+    /// Integral gain of the speed controller [N·m of input torque per rad].
+    pub slip_control_integral_gain: f64,
+    /// How far ahead the speed controller looks [s]: it acts on the measured speed plus this
+    /// time the measured acceleration, which makes up for the lag of valve and piston.
+    pub slip_control_look_ahead: f64,
+    /// Power-on downshifts: how far above the new synchronous speed the off-going element holds
+    /// the input while the oncoming element takes over [rad/s].
+    pub sync_slip_offset: f64,
+    /// Chamber pressure of the oncoming element that marks the end of its fill [Pa].
+    pub fill_detection_pressure: f64,
+    /// Power-on downshifts: time over which the oncoming capacity ramps to its share of the
+    /// load once the input is synchronous [s].
+    pub downshift_torque_phase_time: f64,
 }
 
 impl ShiftCalibration {
@@ -48,6 +81,12 @@ impl ShiftCalibration {
             return Err(format!(
                 "{prefix}shift.fillHoldCurrent = {} A must not exceed {prefix}shift.holdCurrent = {} A",
                 self.fill_hold_current, self.hold_current
+            ));
+        }
+        if self.inertia_phase_time >= self.inertia_phase_timeout {
+            return Err(format!(
+                "{prefix}shift.inertiaPhaseTime = {} s must be shorter than {prefix}shift.inertiaPhaseTimeout = {} s",
+                self.inertia_phase_time, self.inertia_phase_timeout
             ));
         }
         Ok(())
@@ -66,12 +105,12 @@ pub enum Phase {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 enum Kind {
+    /// The oncoming element controls the speed change: upshifts and coast downshifts.
     Upshift,
     PowerOnDownshift,
     Engagement,
 }
 
-/// The steady characteristic current → capacity of one element, sampled, for inversion.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CapacityMap {
     current: Vec<f64>,
@@ -105,6 +144,13 @@ impl CapacityMap {
         }
     }
 
+    /// Largest sampled current that still gives no capacity: the piston rests at the action
+    /// point (plates touching, no force), ready to carry torque within a valve time constant.
+    pub fn kiss_current(&self) -> f64 {
+        let k = self.capacity.partition_point(|&c| c <= 0.0);
+        self.current[k.saturating_sub(1)]
+    }
+
     pub fn full_capacity(&self) -> f64 {
         *self.capacity.last().unwrap()
     }
@@ -123,6 +169,14 @@ struct Transition {
     /// Time since the transition began.
     time: f64,
     reference_torque: f64,
+    /// The engine drove the gearbox when the shift began.
+    power_on: bool,
+    /// Integral of the speed error of the speed controller [rad].
+    integral: f64,
+    /// Input speed at the last step [rad/s] and its rate, filtered [rad/s²]: the controller
+    /// acts on the speed expected `slip_control_look_ahead` ahead.
+    last_input_speed: f64,
+    input_acceleration: f64,
     /// Currents at the start of the current phase (ramps start from there).
     start_current: [f64; 5],
     /// Currents when the transition began (releases ramp down from there).
@@ -135,6 +189,14 @@ pub struct Feedback<'a> {
     pub slip: [f64; 5],
     /// Torque flowing into the gearbox at its input (positive when the engine drives).
     pub drive_torque: f64,
+    /// Measured input and output shaft speeds [rad/s].
+    pub input_speed: f64,
+    pub output_speed: f64,
+    /// Chamber pressure of each element's actuator over the last step [Pa] (a pressure
+    /// sensor's reading).
+    pub chamber_pressure: [f64; 5],
+    /// Input over output speed of each driving gear, ordered as [`Gear::DRIVING`].
+    pub ratios: &'a [f64; 7],
     /// Element torques per unit input torque in each driving gear.
     pub torque_factors: &'a [[f64; 5]; 7],
     pub maps: &'a [CapacityMap; 5],
@@ -155,11 +217,58 @@ pub struct ShiftControl {
     pub step_phase: Phase,
 }
 
+/// Time constant of the filter on the measured input acceleration [s].
+const ACCELERATION_FILTER: f64 = 0.01;
+
 fn ramp(from: f64, to: f64, t: f64, duration: f64) -> f64 {
     if duration <= 0.0 || t >= duration {
         to
     } else {
         from + (to - from) * t / duration
+    }
+}
+
+/// The target trajectory's shape: a smooth step from 0 to 1 over x in [0, 1], with zero slope
+/// at both ends so that the speed change starts and ends without a step in acceleration.
+fn smooth_step(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
+/// The smooth step's slope relative to its steepest (at x = 1/2): 0 at both ends, 1 halfway.
+fn smooth_step_rate(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
+    4.0 * x * (1.0 - x)
+}
+
+/// PI speed controller with a clamped output: `base` (the feedforward) plus the gains on the
+/// speed error `e` [rad/s] (positive: the controlling element must transmit more). The integral
+/// stops while the output sits at a limit and the error would push it further (anti-windup).
+/// Returns the input torque [N·m] the element is to transmit.
+fn speed_control(
+    integral: &mut f64,
+    e: f64,
+    h: f64,
+    base: f64,
+    lo: f64,
+    hi: f64,
+    cal: &ShiftCalibration,
+) -> f64 {
+    let candidate = *integral + e * h;
+    let u = base + cal.slip_control_gain * e + cal.slip_control_integral_gain * candidate;
+    if u > hi {
+        if e < 0.0 {
+            *integral = candidate;
+        }
+        hi
+    } else if u < lo {
+        if e > 0.0 {
+            *integral = candidate;
+        }
+        lo
+    } else {
+        *integral = candidate;
+        u
     }
 }
 
@@ -169,6 +278,19 @@ impl ShiftControl {
         let mut gears = vec![self.engaged];
         if let Some(t) = &self.transition {
             gears.extend([t.from, t.to]);
+            let numbers = [
+                t.integral,
+                t.phase_time,
+                t.time,
+                t.last_input_speed,
+                t.input_acceleration,
+            ];
+            if !numbers.iter().all(|x| x.is_finite()) {
+                return Err(
+                    "shift control: a timer or the controller integral in the state is not finite"
+                        .into(),
+                );
+            }
         }
         if let Some((a, b, _)) = self.finished {
             gears.extend([a, b]);
@@ -241,11 +363,15 @@ impl ShiftControl {
         };
         tr.time += h;
         tr.phase_time += h;
+        // The input acceleration, filtered over 10 ms (the speeds carry the shaft vibrations).
+        let a = (fb.input_speed - tr.last_input_speed) / h;
+        tr.input_acceleration += (a - tr.input_acceleration) * (h / (h + ACCELERATION_FILTER));
+        tr.last_input_speed = fb.input_speed;
         self.step_phase = tr.phase;
         let done = match tr.kind {
-            Kind::Upshift => self.upshift(&mut tr, fb, cal),
-            Kind::PowerOnDownshift => self.downshift(&mut tr, fb, cal),
-            Kind::Engagement => self.engagement(&mut tr, cal),
+            Kind::Upshift => self.upshift(&mut tr, fb, cal, h),
+            Kind::PowerOnDownshift => self.downshift(&mut tr, fb, cal, h),
+            Kind::Engagement => self.engagement(&mut tr, cal, h),
         };
         if done {
             self.engaged = tr.to;
@@ -276,9 +402,10 @@ impl ShiftControl {
             .into_iter()
             .find(|e| to.elements() & swap & (1 << e.index()) != 0);
         let ratio_down = |g: Gear| if let Gear::Forward(n) = g { n } else { 0 };
+        let power_on = fb.drive_torque > cal.power_on_threshold;
         let kind = if driving(from) && driving(to) && swap.count_ones() == 2 {
             let upshift = ratio_down(to) > ratio_down(from);
-            if upshift || fb.drive_torque <= cal.power_on_threshold {
+            if upshift || !power_on {
                 Kind::Upshift
             } else {
                 Kind::PowerOnDownshift
@@ -296,18 +423,46 @@ impl ShiftControl {
             phase_time: 0.0,
             time: 0.0,
             reference_torque: fb.drive_torque.abs().max(cal.min_reference_torque),
+            power_on,
+            integral: 0.0,
+            last_input_speed: fb.input_speed,
+            input_acceleration: 0.0,
             start_current: self.currents,
             initial_current: self.currents,
         });
         self.started = Some((from, to));
     }
 
+    /// |Torque of element `e| per unit input torque in `gear`.
+    fn factor(fb: &Feedback, gear: Gear, e: Element) -> f64 {
+        let g = gear.driving_index().expect("driving gear");
+        fb.torque_factors[g][e.index()].abs()
+    }
+
     /// Current that gives element `e` the capacity to carry its share of `torque` in `gear`,
     /// times `factor`.
     fn current_for(fb: &Feedback, gear: Gear, e: Element, torque: f64, factor: f64) -> f64 {
-        let g = gear.driving_index().expect("driving gear");
-        let needed = fb.torque_factors[g][e.index()].abs() * torque * factor;
+        let needed = Self::factor(fb, gear, e) * torque * factor;
         fb.maps[e.index()].current_for(needed)
+    }
+
+    /// Current for element `e` to transmit `input_torque` of input torque in `gear`, never below
+    /// its kiss point (a controlled element stays filled, ready to take torque again).
+    fn controlled_current(fb: &Feedback, gear: Gear, e: Element, input_torque: f64) -> f64 {
+        let map = &fb.maps[e.index()];
+        let needed = Self::factor(fb, gear, e) * input_torque.max(0.0);
+        map.current_for(needed).max(map.kiss_current())
+    }
+
+    /// The input speed the speed controller acts on: measured plus look-ahead.
+    fn predicted_speed(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        fb.input_speed + cal.slip_control_look_ahead * tr.input_acceleration
+    }
+
+    /// Synchronous input speeds of the old and the new gear at the measured output speed.
+    fn synchronous(fb: &Feedback, tr: &Transition) -> (f64, f64) {
+        let r = |g: Gear| g.driving_index().map_or(0.0, |i| fb.ratios[i]);
+        (r(tr.from) * fb.output_speed, r(tr.to) * fb.output_speed)
     }
 
     fn next_phase(tr: &mut Transition, phase: Phase, currents: &[f64; 5]) {
@@ -316,20 +471,38 @@ impl ShiftControl {
         tr.start_current = *currents;
     }
 
-    fn fill_current(tr: &Transition, cal: &ShiftCalibration) -> f64 {
-        if tr.phase_time < cal.fill_pulse_time {
+    /// The current of the filling element in this step: the pulse while the step (which ends at
+    /// `phase_time`) starts inside it. Comparing the step's midpoint keeps the count of pulse
+    /// steps exact: a 35 ms pulse is 35 steps of 1 ms.
+    fn fill_current(tr: &Transition, cal: &ShiftCalibration, h: f64) -> f64 {
+        if tr.phase_time - 0.5 * h < cal.fill_pulse_time {
             cal.fill_pulse_current
         } else {
             cal.fill_hold_current
         }
     }
 
-    /// End phase: the off-going element open, the oncoming one ramps to the hold current.
-    /// Returns whether the shift is over.
-    fn end_phase(&mut self, tr: &Transition, o: usize, n: usize, cal: &ShiftCalibration) -> bool {
+    /// Whether the fill of element `n` is over after this step: the pulse has ended and either
+    /// the chamber pressure shows the piston resting on the plates or the fill-hold time is up.
+    fn fill_done(tr: &Transition, fb: &Feedback, n: usize, cal: &ShiftCalibration, h: f64) -> bool {
+        let after_pulse = tr.phase_time - 0.5 * h - h >= cal.fill_pulse_time;
+        let detected = after_pulse && fb.chamber_pressure[n] >= cal.fill_detection_pressure;
+        let timed_out = tr.phase_time + 0.5 * h >= cal.fill_pulse_time + cal.fill_hold_time;
+        detected || timed_out
+    }
+
+    /// End phase: the off-going element open, the oncoming one ramps to the hold current from
+    /// at least what carries its share of the load. Returns whether the shift is over.
+    fn end_phase(&mut self, tr: &Transition, fb: &Feedback, cal: &ShiftCalibration) -> bool {
+        let (off, on) = (
+            tr.offgoing.expect("off-going"),
+            tr.oncoming.expect("oncoming"),
+        );
+        let (o, n) = (off.index(), on.index());
+        let carry = Self::current_for(fb, tr.to, on, tr.reference_torque, 1.0 + cal.torque_margin);
         self.currents[o] = 0.0;
         self.currents[n] = ramp(
-            tr.start_current[n],
+            tr.start_current[n].max(carry).min(cal.hold_current),
             cal.hold_current,
             tr.phase_time,
             cal.end_time,
@@ -337,7 +510,13 @@ impl ShiftControl {
         tr.phase_time >= cal.end_time
     }
 
-    fn upshift(&mut self, tr: &mut Transition, fb: &Feedback, cal: &ShiftCalibration) -> bool {
+    fn upshift(
+        &mut self,
+        tr: &mut Transition,
+        fb: &Feedback,
+        cal: &ShiftCalibration,
+        h: f64,
+    ) -> bool {
         let (off, on) = (
             tr.offgoing.expect("off-going"),
             tr.oncoming.expect("oncoming"),
@@ -346,16 +525,25 @@ impl ShiftControl {
         let t_ref = tr.reference_torque;
         match tr.phase {
             Phase::Fill => {
+                // The off-going pressure falls to just above what it must hold over the whole
+                // fill time: it still holds through the capacity a fill pulse may overshoot
+                // with (a detected fill ends the phase earlier; the torque phase releases it).
                 let fill_time = cal.fill_pulse_time + cal.fill_hold_time;
-                self.currents[n] = Self::fill_current(tr, cal);
+                self.currents[n] = Self::fill_current(tr, cal, h);
                 let off_target =
                     Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
                 self.currents[o] = ramp(tr.start_current[o], off_target, tr.phase_time, fill_time);
-                if tr.phase_time >= fill_time {
+                if Self::fill_done(tr, fb, n, cal, h) {
                     Self::next_phase(tr, Phase::Torque, &self.currents);
                 }
             }
             Phase::Torque => {
+                // After a detected (early) fill the off-going element releases from just above
+                // what it must hold, as after a full fill time.
+                if tr.phase_time <= h {
+                    let ready = Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
+                    tr.start_current[o] = tr.start_current[o].min(ready);
+                }
                 let on_target = Self::current_for(fb, tr.to, on, t_ref, 1.0 + cal.torque_margin);
                 self.currents[n] = ramp(
                     tr.start_current[n],
@@ -375,67 +563,120 @@ impl ShiftControl {
             }
             Phase::Inertia => {
                 self.currents[o] = 0.0;
-                self.currents[n] =
-                    Self::current_for(fb, tr.to, on, t_ref, 1.0 + cal.inertia_phase_margin);
-                self.torque_reduction_request = cal.torque_reduction_fraction * t_ref;
+                // The input speed follows the smooth step from the old to the new synchronous
+                // speed; `dir` turns the error into "the oncoming element must transmit more".
+                let (w_from, w_to) = Self::synchronous(fb, tr);
+                let x = tr.phase_time / cal.inertia_phase_time;
+                let target = w_from + (w_to - w_from) * smooth_step(x);
+                let dir = if tr.from.number() < tr.to.number() {
+                    1.0
+                } else {
+                    -1.0
+                };
+                let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
+                // A power-on upshift asks the engine for a torque reduction; a coast shift has
+                // no engine torque to reduce.
+                let reduction = if tr.power_on && dir > 0.0 {
+                    cal.torque_reduction_fraction * t_ref
+                } else {
+                    0.0
+                };
+                let carried = if tr.power_on { t_ref - reduction } else { 0.0 };
+                let base =
+                    carried + (reduction + cal.inertia_phase_margin * t_ref) * smooth_step_rate(x);
+                let hi = 2.0 * t_ref * (1.0 + cal.inertia_phase_margin);
+                let u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
+                self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
+                self.torque_reduction_request = reduction;
                 if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
                     self.torque_reduction_request = 0.0;
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
             }
-            Phase::End | Phase::None => return self.end_phase(tr, o, n, cal),
+            Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
         }
         false
     }
 
-    fn downshift(&mut self, tr: &mut Transition, fb: &Feedback, cal: &ShiftCalibration) -> bool {
+    fn downshift(
+        &mut self,
+        tr: &mut Transition,
+        fb: &Feedback,
+        cal: &ShiftCalibration,
+        h: f64,
+    ) -> bool {
         let (off, on) = (
             tr.offgoing.expect("off-going"),
             tr.oncoming.expect("oncoming"),
         );
         let (o, n) = (off.index(), on.index());
         let t_ref = tr.reference_torque;
-        let synchronous = fb.locked[n] || fb.slip[n].abs() < cal.sync_speed_tolerance;
+        let (w_from, w_to) = Self::synchronous(fb, tr);
+        let w_end = w_to + cal.sync_slip_offset;
+        let hi = t_ref * (1.0 + cal.torque_margin);
         match tr.phase {
             Phase::Fill => {
-                let fill_time = cal.fill_pulse_time + cal.fill_hold_time;
-                self.currents[n] = Self::fill_current(tr, cal);
-                let slip_current =
-                    Self::current_for(fb, tr.from, off, t_ref, cal.downshift_slip_fraction);
-                self.currents[o] =
-                    ramp(tr.start_current[o], slip_current, tr.phase_time, fill_time);
-                if tr.phase_time >= fill_time {
+                // The off-going pressure falls to just above what it must hold within the pulse,
+                // the shortest the fill can be: the engine may run up as soon as it is filled.
+                self.currents[n] = Self::fill_current(tr, cal, h);
+                let ready = Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
+                self.currents[o] = ramp(
+                    tr.start_current[o],
+                    ready,
+                    tr.phase_time,
+                    cal.fill_pulse_time,
+                );
+                if Self::fill_done(tr, fb, n, cal, h) {
                     Self::next_phase(tr, Phase::Inertia, &self.currents);
                 }
             }
             Phase::Inertia => {
-                self.currents[n] = cal.fill_hold_current;
+                // The off-going element lets the engine run up along the smooth step to just
+                // above the new synchronous speed; the oncoming one waits at its kiss point.
+                let x = tr.phase_time / cal.inertia_phase_time;
+                let target = w_from + (w_end - w_from) * smooth_step(x);
+                let e = Self::predicted_speed(fb, tr, cal) - target;
+                let base =
+                    t_ref * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x));
+                let u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
+                self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
+                self.currents[n] = fb.maps[n].kiss_current();
+                let synchronous = fb.locked[n] || fb.input_speed >= w_to - cal.sync_speed_tolerance;
                 if synchronous || tr.phase_time >= cal.inertia_phase_timeout {
                     Self::next_phase(tr, Phase::Torque, &self.currents);
                 }
             }
             Phase::Torque => {
-                // The oncoming element is synchronous: give it its share at once (valve and
-                // hydraulics smooth the step) so that it holds while the off-going element lets
-                // go; a ramp from the kiss point would let the input flare past the new speed.
-                let on_target = Self::current_for(fb, tr.to, on, t_ref, 1.0 + cal.torque_margin);
-                self.currents[n] = on_target;
-                self.currents[o] = ramp(
-                    tr.start_current[o],
-                    0.0,
-                    tr.phase_time,
-                    cal.torque_phase_time,
-                );
-                if tr.phase_time >= cal.torque_phase_time {
+                // Handover: the oncoming capacity ramps to its share of the load while the
+                // off-going element, still holding the input at the offset above synchronous,
+                // carries only what the oncoming one does not yet take (its feedforward falls
+                // as the oncoming ramp rises). The oncoming element then pulls the input down to
+                // synchronous and locks.
+                // Past the ramp the oncoming capacity keeps rising at the same rate until the
+                // element locks (the statics of a slipping element differ from the locked ones).
+                let y = tr.phase_time / cal.downshift_torque_phase_time;
+                let on_current =
+                    Self::current_for(fb, tr.to, on, t_ref, (1.0 + cal.torque_margin) * y);
+                self.currents[n] = on_current.max(fb.maps[n].kiss_current());
+                let e = Self::predicted_speed(fb, tr, cal) - w_end;
+                let ff = t_ref * (1.0 - y.min(1.0));
+                let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
+                self.currents[o] = if fb.locked[n] {
+                    fb.maps[o].kiss_current().min(self.currents[o])
+                } else {
+                    Self::controlled_current(fb, tr.from, off, u)
+                };
+                let handed_over = fb.locked[n] && y >= 1.0;
+                if handed_over || tr.phase_time >= cal.inertia_phase_timeout {
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
             }
-            Phase::End | Phase::None => return self.end_phase(tr, o, n, cal),
+            Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
         }
         false
     }
 
-    fn engagement(&mut self, tr: &mut Transition, cal: &ShiftCalibration) -> bool {
+    fn engagement(&mut self, tr: &mut Transition, cal: &ShiftCalibration, h: f64) -> bool {
         let wanted = tr.to.elements();
         let had = tr.from.elements();
         let fill_time = cal.fill_pulse_time + cal.fill_hold_time;
@@ -449,7 +690,7 @@ impl ShiftControl {
                 self.currents[i] = cal.hold_current;
             } else {
                 self.currents[i] = match tr.phase {
-                    Phase::Fill => Self::fill_current(tr, cal),
+                    Phase::Fill => Self::fill_current(tr, cal, h),
                     Phase::Torque => ramp(
                         cal.fill_hold_current,
                         cal.hold_current,
@@ -461,7 +702,7 @@ impl ShiftControl {
             }
         }
         match tr.phase {
-            Phase::Fill if tr.phase_time >= fill_time || wanted & !had == 0 => {
+            Phase::Fill if tr.phase_time + 0.5 * h >= fill_time || wanted & !had == 0 => {
                 Self::next_phase(tr, Phase::Torque, &self.currents);
             }
             Phase::Torque if tr.phase_time >= cal.torque_phase_time => {
@@ -471,5 +712,139 @@ impl ShiftControl {
             _ => {}
         }
         false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn calibration() -> ShiftCalibration {
+        ShiftCalibration {
+            hold_current: 1.0,
+            fill_pulse_current: 1.0,
+            fill_pulse_time: 0.035,
+            fill_hold_current: 0.17,
+            fill_hold_time: 0.08,
+            torque_phase_time: 0.2,
+            torque_margin: 0.2,
+            inertia_phase_margin: 0.6,
+            inertia_phase_timeout: 1.5,
+            end_time: 0.15,
+            torque_reduction_fraction: 0.4,
+            min_reference_torque: 30.0,
+            downshift_slip_fraction: 0.7,
+            power_on_threshold: 10.0,
+            sync_speed_tolerance: 3.0,
+            inertia_phase_time: 0.25,
+            slip_control_gain: 5.0,
+            slip_control_integral_gain: 50.0,
+            slip_control_look_ahead: 0.05,
+            sync_slip_offset: 5.0,
+            fill_detection_pressure: 1.3e5,
+            downshift_torque_phase_time: 0.1,
+        }
+    }
+
+    /// Capacity 0 up to 0.15 A (the kiss point), then 1000 N·m/A.
+    fn maps() -> [CapacityMap; 5] {
+        std::array::from_fn(|_| CapacityMap::new(1.0, |i| 1000.0 * (i - 0.15).max(0.0)))
+    }
+
+    const RATIOS: [f64; 7] = [3.53, 2.14, 1.48, 1.16, 0.87, 0.68, -3.09];
+
+    fn feedback<'a>(
+        maps: &'a [CapacityMap; 5],
+        factors: &'a [[f64; 5]; 7],
+        pressure: f64,
+        w_in: f64,
+    ) -> Feedback<'a> {
+        Feedback {
+            locked: [false; 5],
+            slip: [0.0; 5],
+            drive_torque: 100.0,
+            input_speed: w_in,
+            output_speed: 100.0,
+            chamber_pressure: [pressure; 5],
+            ratios: &RATIOS,
+            torque_factors: factors,
+            maps,
+        }
+    }
+
+    #[test]
+    fn smooth_step_starts_and_ends_flat() {
+        assert_eq!(smooth_step(0.0), 0.0);
+        assert_eq!(smooth_step(1.0), 1.0);
+        assert!((smooth_step(0.5) - 0.5).abs() < 1e-15);
+        assert_eq!(smooth_step_rate(0.0), 0.0);
+        assert_eq!(smooth_step_rate(1.0), 0.0);
+        assert!((smooth_step_rate(0.5) - 1.0).abs() < 1e-15);
+        // The rate is the derivative of the step over its steepest slope, 3/2.
+        let d = (smooth_step(0.3 + 1e-6) - smooth_step(0.3 - 1e-6)) / 2e-6;
+        assert!((d / 1.5 - smooth_step_rate(0.3)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn speed_control_stops_integrating_at_a_limit() {
+        let cal = calibration();
+        let mut integral = 0.0;
+        // A large positive error saturates at the upper limit: the integral must not grow.
+        for _ in 0..100 {
+            let u = speed_control(&mut integral, 100.0, 1e-3, 50.0, 0.0, 120.0, &cal);
+            assert_eq!(u, 120.0);
+        }
+        assert_eq!(integral, 0.0);
+        // Inside the limits: feedforward + Kp·e + Ki·∫e exactly.
+        let u = speed_control(&mut integral, 2.0, 1e-3, 50.0, 0.0, 120.0, &cal);
+        assert!((u - (50.0 + 5.0 * 2.0 + 50.0 * 2e-3)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn kiss_current_is_the_last_current_without_capacity() {
+        let m = &maps()[0];
+        assert!((m.kiss_current() - 0.15).abs() <= 1.0 / 200.0 + 1e-12);
+        assert_eq!(m.current_for(0.0), 0.0);
+        assert!(m.current_for(1.0) > m.kiss_current());
+    }
+
+    /// Runs the fill of a 1 → 2 upshift (oncoming B1) with the chamber pressure `pressure(k)`
+    /// at step k; returns (pulse steps, fill steps).
+    fn run_fill(pressure: impl Fn(usize) -> f64) -> (usize, usize) {
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let mut c = ShiftControl::new(Gear::Forward(1), &cal);
+        let b1 = Element::B1.index();
+        let (mut pulse, mut fill) = (0, 0);
+        for k in 0..1000 {
+            let fb = feedback(&maps, &factors, pressure(k), 353.0);
+            c.step(Gear::Forward(2), &fb, &cal, 1e-3);
+            if c.step_phase != Phase::Fill {
+                break;
+            }
+            fill += 1;
+            if c.currents[b1] == cal.fill_pulse_current {
+                pulse += 1;
+            }
+        }
+        (pulse, fill)
+    }
+
+    #[test]
+    fn fill_pulse_lasts_its_time_in_whole_steps() {
+        // No fill detected: 35 ms pulse, then the 80 ms hold, 115 steps of 1 ms.
+        assert_eq!(run_fill(|_| 0.0), (35, 115));
+    }
+
+    #[test]
+    fn fill_ends_when_the_chamber_pressure_shows_the_piston_on_the_plates() {
+        // The pressure reaches the detection level at step 60 (in the hold): the fill phase
+        // ends with the step that reads it (the reading is of the step before).
+        let (pulse, fill) = run_fill(|k| if k >= 60 { 1.3e5 } else { 1.0e5 });
+        assert_eq!((pulse, fill), (35, 61));
+        // A pressure that is high during the pulse (the flow still pushing) does not end it.
+        let (pulse, fill) = run_fill(|k| if k < 35 { 5e5 } else { 1.0e5 });
+        assert_eq!((pulse, fill), (35, 115));
     }
 }

@@ -81,6 +81,13 @@ macro_rules! read_shift_settings {
                 downshift_slip_fraction: values.real(s::DOWNSHIFT_SLIP_FRACTION),
                 power_on_threshold: values.real(s::POWER_ON_THRESHOLD),
                 sync_speed_tolerance: values.real(s::SYNC_SPEED_TOLERANCE),
+                inertia_phase_time: values.real(s::INERTIA_PHASE_TIME),
+                slip_control_gain: values.real(s::SLIP_CONTROL_GAIN),
+                slip_control_integral_gain: values.real(s::SLIP_CONTROL_INTEGRAL_GAIN),
+                slip_control_look_ahead: values.real(s::SLIP_CONTROL_LOOK_AHEAD),
+                sync_slip_offset: values.real(s::SYNC_SLIP_OFFSET),
+                fill_detection_pressure: values.real(s::FILL_DETECTION_PRESSURE),
+                downshift_torque_phase_time: values.real(s::DOWNSHIFT_TORQUE_PHASE_TIME),
             };
             calibration.validate(prefix)?;
             Ok(ShiftSettings {

@@ -6,8 +6,8 @@ it here. (The filters' own known answers, a torque and an acceleration ramp of k
 sine of known vibration dose value, are the unit tests of src/components/shift_monitor.rs and
 iso2631.rs: there the signal can be chosen freely.)
 
-* Phases: an upshift under the default rig spends exactly the calibrated times in its fill
-  (shift.fillPulseTime + shift.fillHoldTime), torque (shift.torquePhaseTime) and end
+* Phases: an upshift under the default rig, with fill detection off, spends exactly the
+  calibrated times in its fill (shift.fillPulseTime + shift.fillHoldTime), torque (shift.torquePhaseTime) and end
   (shift.endTime) phases, and the four phase times add up to lastShiftDuration.
 * Dissipation: with both ports held at the speeds of 2nd gear (a dynamometer), the oncoming C3
   of a 2 -> 3 shift slips at the constant speed w_in / i0 (PGS1 carrier against the held large
@@ -47,15 +47,22 @@ COMMON = (
 )
 
 
-def test_upshift_phase_times_are_the_calibrated_ones(make_gearbox):
-    dt = start_drivetrain(make_gearbox, 2, 150.0)
+def _start(md, name: str) -> float:
+    return float(next(v.start for v in md.modelVariables if v.name == name))
+
+
+def test_upshift_phase_times_are_the_calibrated_ones(make_gearbox, gearbox_md):
+    """Fill detection off (shift.fillDetectionPressure at its maximum, above any chamber
+    pressure of the fill-hold current): the fill lasts the calibrated pulse + hold time."""
+    dt = start_drivetrain(make_gearbox, 2, 150.0, values={"shift.fillDetectionPressure": 2e6})
     dt.run(2.0, {100: {"gearDemand": 3}})
     last = dt.last
     assert last["shiftCount"] == 1 and last["gear"] == 3
     h = dt.h
-    assert last["lastShiftFillTime"] == pytest.approx(0.035 + 0.08, abs=0.5 * h)
-    assert last["lastShiftTorquePhaseTime"] == pytest.approx(0.2, abs=0.5 * h)
-    assert last["lastShiftEndPhaseTime"] == pytest.approx(0.15, abs=0.5 * h)
+    fill = _start(gearbox_md, "shift.fillPulseTime") + _start(gearbox_md, "shift.fillHoldTime")
+    assert last["lastShiftFillTime"] == pytest.approx(fill, abs=0.5 * h)
+    assert last["lastShiftTorquePhaseTime"] == pytest.approx(_start(gearbox_md, "shift.torquePhaseTime"), abs=0.5 * h)
+    assert last["lastShiftEndPhaseTime"] == pytest.approx(_start(gearbox_md, "shift.endTime"), abs=0.5 * h)
     assert 0.0 < last["lastShiftInertiaPhaseTime"] < 1.5
     phases = sum(last[n] for n in ["lastShiftFillTime", "lastShiftTorquePhaseTime",
                                    "lastShiftInertiaPhaseTime", "lastShiftEndPhaseTime"])
@@ -74,11 +81,15 @@ def test_upshift_phase_times_are_the_calibrated_ones(make_gearbox):
 
 def test_constant_slip_dissipation(make_gearbox):
     """Both ports held in 2nd: C3 slips at w_in / i0 from its first grip to the end of the shift
-    (a 1 ms end phase, so that the shift ends before C3's pressure can rise to lock it)."""
+    (a 1 ms end phase, so that the shift ends before C3's pressure can rise to lock it). Fill
+    detection off: B1 then releases over the full fill time, after the capacity with which C3's
+    fill pulse overshoots (about 120 N m 5-10 ms after the pulse) has decayed; with the default
+    detection B1 falls to its no-load holding level during that overshoot and the slip moves by
+    up to 3.9 % for about 10 ms, which is the control's doing, not the port compliances'."""
     w_in = 150.0
     w_out = w_in / closed_form_ratio(2)
     dt = start_drivetrain(make_gearbox, 2, w_in, input_speed_fixed=w_in, output_speed_fixed=w_out,
-                          values={"shift.endTime": 0.001})
+                          values={"shift.endTime": 0.001, "shift.fillDetectionPressure": 2e6})
     k0 = 100
     dt.run(2.5, {k0: {"gearDemand": 3}})
     res = dt.result()
