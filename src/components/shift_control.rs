@@ -70,6 +70,9 @@ pub struct ShiftCalibration {
     pub sync_slip_offset: f64,
     /// Chamber pressure of the oncoming element that marks the end of its fill [Pa].
     pub fill_detection_pressure: f64,
+    /// Largest input torque the speed controller lets an oncoming element pull with in the
+    /// inertia phase (oncoming-controlled shifts; the help in power-on downshifts) [N·m].
+    pub pull_torque: f64,
     /// Power-on downshifts: time over which the oncoming capacity ramps to its share of the
     /// load once the input is synchronous [s].
     pub downshift_torque_phase_time: f64,
@@ -557,6 +560,18 @@ impl ShiftControl {
                     tr.phase_time,
                     cal.torque_phase_time,
                 );
+                // Flare guard: should the input run up past the old synchronous speed (the
+                // off-going element let go before the oncoming one carries the load), the
+                // off-going element keeps what the oncoming one has not yet taken plus the
+                // speed controller's correction.
+                let (w_from, _) = Self::synchronous(fb, tr);
+                let flare = Self::predicted_speed(fb, tr, cal) - w_from - cal.sync_speed_tolerance;
+                if tr.power_on && tr.from.number() < tr.to.number() && flare > 0.0 {
+                    let y = (tr.phase_time / cal.torque_phase_time).min(1.0);
+                    let hold = t_ref * (1.0 - y) + cal.slip_control_gain * flare;
+                    let guard = Self::controlled_current(fb, tr.from, off, hold);
+                    self.currents[o] = self.currents[o].max(guard);
+                }
                 if tr.phase_time >= cal.torque_phase_time {
                     Self::next_phase(tr, Phase::Inertia, &self.currents);
                 }
@@ -584,8 +599,14 @@ impl ShiftControl {
                 let carried = if tr.power_on { t_ref - reduction } else { 0.0 };
                 let base =
                     carried + (reduction + cal.inertia_phase_margin * t_ref) * smooth_step_rate(x);
-                let hi = 2.0 * t_ref * (1.0 + cal.inertia_phase_margin);
-                let u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
+                let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
+                let mut u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
+                // Past the new synchronous speed (the input ran through it on its own, e.g. an
+                // engine dragging itself down in a power-off upshift) the oncoming element must
+                // carry the load to lock, whatever the trajectory says.
+                if dir * (fb.input_speed - w_to) <= 0.0 {
+                    u = u.max(t_ref * (1.0 + cal.torque_margin));
+                }
                 self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
                 self.torque_reduction_request = reduction;
                 if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
@@ -638,9 +659,12 @@ impl ShiftControl {
                 let e = Self::predicted_speed(fb, tr, cal) - target;
                 let base =
                     t_ref * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x));
-                let u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
-                self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
-                self.currents[n] = fb.maps[n].kiss_current();
+                // Split range: where releasing the off-going element is not enough (a light
+                // load cannot raise the engine speed in time) the oncoming element helps pull
+                // the input up, up to `pull_torque`, at the cost of a deeper torque hole.
+                let u = speed_control(&mut tr.integral, e, h, base, -cal.pull_torque, hi, cal);
+                self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));
+                self.currents[n] = Self::controlled_current(fb, tr.to, on, (-u).max(0.0));
                 let synchronous = fb.locked[n] || fb.input_speed >= w_to - cal.sync_speed_tolerance;
                 if synchronous || tr.phase_time >= cal.inertia_phase_timeout {
                     Self::next_phase(tr, Phase::Torque, &self.currents);
@@ -666,7 +690,9 @@ impl ShiftControl {
                 } else {
                     Self::controlled_current(fb, tr.from, off, u)
                 };
-                let handed_over = fb.locked[n] && y >= 1.0;
+                // Locked: the end phase gives the oncoming element at once the capacity to carry
+                // its share, so that it does not slip again.
+                let handed_over = fb.locked[n];
                 if handed_over || tr.phase_time >= cal.inertia_phase_timeout {
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
@@ -743,6 +769,7 @@ mod tests {
             sync_slip_offset: 5.0,
             fill_detection_pressure: 1.3e5,
             downshift_torque_phase_time: 0.1,
+            pull_torque: 120.0,
         }
     }
 

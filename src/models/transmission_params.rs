@@ -88,6 +88,7 @@ macro_rules! read_shift_settings {
                 sync_slip_offset: values.real(s::SYNC_SLIP_OFFSET),
                 fill_detection_pressure: values.real(s::FILL_DETECTION_PRESSURE),
                 downshift_torque_phase_time: values.real(s::DOWNSHIFT_TORQUE_PHASE_TIME),
+                pull_torque: values.real(s::PULL_TORQUE),
             };
             calibration.validate(prefix)?;
             Ok(ShiftSettings {
