@@ -600,6 +600,12 @@ impl ShiftControl {
                 let base =
                     carried + (reduction + cal.inertia_phase_margin * t_ref) * smooth_step_rate(x);
                 let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
+                // Once the trajectory is over, an integral that an undershoot drove negative
+                // would hold the input off synchronous: the controller starts again from the
+                // feedforward.
+                if x >= 1.0 {
+                    tr.integral = tr.integral.max(0.0);
+                }
                 let mut u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
                 // Past the new synchronous speed (the input ran through it on its own, e.g. an
                 // engine dragging itself down in a power-off upshift) the oncoming element must
@@ -665,7 +671,9 @@ impl ShiftControl {
                 let u = speed_control(&mut tr.integral, e, h, base, -cal.pull_torque, hi, cal);
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));
                 self.currents[n] = Self::controlled_current(fb, tr.to, on, (-u).max(0.0));
-                let synchronous = fb.locked[n] || fb.input_speed >= w_to - cal.sync_speed_tolerance;
+                // Synchronous, or about to be within a valve time constant or so (10 ms).
+                let soon = fb.input_speed + 0.01 * tr.input_acceleration.max(0.0);
+                let synchronous = fb.locked[n] || soon >= w_to - cal.sync_speed_tolerance;
                 if synchronous || tr.phase_time >= cal.inertia_phase_timeout {
                     Self::next_phase(tr, Phase::Torque, &self.currents);
                 }
@@ -682,6 +690,12 @@ impl ShiftControl {
                 let on_current =
                     Self::current_for(fb, tr.to, on, t_ref, (1.0 + cal.torque_margin) * y);
                 self.currents[n] = on_current.max(fb.maps[n].kiss_current());
+                // At the synchronous speed the oncoming element gets at once what it must carry,
+                // so that it locks once instead of locking with too little and slipping again.
+                if (fb.input_speed - w_to).abs() < cal.sync_speed_tolerance {
+                    let carry = Self::current_for(fb, tr.to, on, t_ref, 1.0 + cal.torque_margin);
+                    self.currents[n] = self.currents[n].max(carry);
+                }
                 let e = Self::predicted_speed(fb, tr, cal) - w_end;
                 let ff = t_ref * (1.0 - y.min(1.0));
                 let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
