@@ -766,7 +766,7 @@
     </ScalarVariable>
     <!-- 171 -->
     <ScalarVariable name="shift.fillPulseTime" valueReference="171" description="Fill phase: length of the fill pulse (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.035"/>
+      <Real unit="s" min="0.0" max="1.0" start="0.033"/>
     </ScalarVariable>
     <!-- 172 -->
     <ScalarVariable name="shift.fillHoldCurrent" valueReference="172" description="Fill phase: current held after the pulse, just above the kiss point (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">

@@ -1229,7 +1229,7 @@
     </ScalarVariable>
     <!-- 273 -->
     <ScalarVariable name="gearbox.shift.fillPulseTime" valueReference="273" description="Fill phase: length of the fill pulse (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.035"/>
+      <Real unit="s" min="0.0" max="1.0" start="0.033"/>
     </ScalarVariable>
     <!-- 274 -->
     <ScalarVariable name="gearbox.shift.fillHoldCurrent" valueReference="274" description="Fill phase: current held after the pulse, just above the kiss point (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">

@@ -174,6 +174,9 @@ struct Transition {
     reference_torque: f64,
     /// The engine drove the gearbox when the shift began.
     power_on: bool,
+    /// The oncoming element's fill has been detected (power-on downshifts, whose fill may
+    /// complete during the inertia phase).
+    filled: bool,
     /// Integral of the speed error of the speed controller [rad].
     integral: f64,
     /// Input speed at the last step [rad/s] and its rate, filtered [rad/s²]: the controller
@@ -427,6 +430,7 @@ impl ShiftControl {
             time: 0.0,
             reference_torque: fb.drive_torque.abs().max(cal.min_reference_torque),
             power_on,
+            filled: false,
             integral: 0.0,
             last_input_speed: fb.input_speed,
             input_acceleration: 0.0,
@@ -653,7 +657,11 @@ impl ShiftControl {
                     tr.phase_time,
                     cal.fill_pulse_time,
                 );
-                if Self::fill_done(tr, fb, n, cal, h) {
+                // The oncoming element is not needed before the input is synchronous: the
+                // inertia phase starts with the end of the pulse, the fill completing during it.
+                let pulse_over = tr.phase_time + 0.5 * h >= cal.fill_pulse_time;
+                if pulse_over || Self::fill_done(tr, fb, n, cal, h) {
+                    tr.filled = Self::fill_done(tr, fb, n, cal, h);
                     Self::next_phase(tr, Phase::Inertia, &self.currents);
                 }
             }
@@ -670,7 +678,18 @@ impl ShiftControl {
                 // the input up, up to `pull_torque`, at the cost of a deeper torque hole.
                 let u = speed_control(&mut tr.integral, e, h, base, -cal.pull_torque, hi, cal);
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));
-                self.currents[n] = Self::controlled_current(fb, tr.to, on, (-u).max(0.0));
+                // Until its fill is detected the oncoming element stays at the fill-hold
+                // current (its piston still moving to the plates), then at its kiss point.
+                if !tr.filled && fb.chamber_pressure[n] >= cal.fill_detection_pressure {
+                    tr.filled = true;
+                }
+                let waiting = if tr.filled {
+                    fb.maps[n].kiss_current()
+                } else {
+                    cal.fill_hold_current
+                };
+                self.currents[n] =
+                    Self::controlled_current(fb, tr.to, on, (-u).max(0.0)).max(waiting);
                 // Synchronous, or about to be within a valve time constant or so (10 ms).
                 let soon = fb.input_speed + 0.01 * tr.input_acceleration.max(0.0);
                 let synchronous = fb.locked[n] || soon >= w_to - cal.sync_speed_tolerance;

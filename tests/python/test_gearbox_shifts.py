@@ -236,7 +236,7 @@ def single_shift(make, old, new, values=None, name="shift"):
 
 
 def test_too_long_fill_pulse_is_a_bad_shift(gearbox_unzipdir, gearbox_md, capsys):
-    """shift.fillPulseTime 0.2 s instead of 0.035 s (1 A for 0.2 s) over-fills the oncoming
+    """shift.fillPulseTime 0.2 s instead of the default 0.033 s (1 A for 0.2 s) over-fills the oncoming
     element: it grips at full pressure while the off-going one still holds (a tie-up during the
     fill), so the output torque collapses (the gear train brakes the vehicle) and rings, and the
     jerk multiplies. The same 1 -> 2 shift from the same settled start must show a peak jerk at
@@ -261,7 +261,7 @@ def test_too_long_fill_pulse_is_a_bad_shift(gearbox_unzipdir, gearbox_md, capsys
               f"min Tout {bad_res['outputTorque'][501:bad['kend']].min():.1f} N m, tie-up {bad_res['tieUp'].any()}")
     assert bad["jerk"] >= 2.0 * good["jerk"], (
         f"a 0.2 s fill pulse must give a clearly worse shift: peak jerk {bad['jerk']:.0f} N m/s vs "
-        f"{good['jerk']:.0f} N m/s with the default 0.035 s (expected >= 2x)"
+        f"{good['jerk']:.0f} N m/s with the default 0.033 s (expected >= 2x)"
     )
     assert dev_bad >= 2.0 * dev_good, (
         f"a 0.2 s fill pulse must disturb the output torque more: torque dip below the steady 2nd-gear torque "

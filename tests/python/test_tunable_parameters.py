@@ -39,7 +39,7 @@ W_START = 150.0
 FIRST, SECOND = 1000, 3000
 #: Between the two shifts (t = 2 s).
 BETWEEN = 2000
-DEFAULT_PULSE = 0.035  # shift.fillPulseTime start value [s]
+DEFAULT_PULSE = 0.033  # shift.fillPulseTime start value [s]
 TUNED_PULSE = 0.080
 
 
@@ -111,7 +111,7 @@ def test_untuned_run_has_the_default_pulse_in_both_shifts(make_gearbox):
 
 
 def test_value_tuned_during_a_shift_waits_for_the_next_shift(make_gearbox):
-    """Tuned 10 ms into the first shift's fill pulse: that shift keeps its 35 ms pulse."""
+    """Tuned 10 ms into the first shift's fill pulse: that shift keeps its default (33 ms) pulse."""
     dt, res = two_shifts(make_gearbox, tune_at=FIRST + 10, value=TUNED_PULSE, name="mid-shift")
     assert res["shiftPhase"][FIRST + 10] == 1, "tuned in the fill phase"
     assert pulse_length(res, "B1", FIRST, SECOND, 1.0) == pytest.approx(DEFAULT_PULSE, abs=H + 1e-9)
