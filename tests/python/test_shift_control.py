@@ -1,0 +1,211 @@
+"""Closed-loop shift control across the operating map (issue 11, section 1), from the outside.
+
+Rig (the issue's): engine inertia Je = 0.35 kg m2 with a constant torque Te (the engine honours
+torqueReductionRequest, as an engine controller would), 25 kg m2 on the gearbox output against a
+constant 15 N m drag, both integrated by the master at the 1 ms communication step
+(test_gearbox_support.Drivetrain). Each shift starts from a settled state 0.3 s in.
+
+Targets, with the default calibration: the shift completes within 1.0 s of the demand, the
+oncoming element locks once, no tie-up, flare (input above both synchronous speeds) at most
+200 rpm; on the HybridVehicle (the default vehicle) the peak longitudinal jerk of a part-load
+upshift is at most 10 m/s3.
+
+Where 1.0 s is out of reach: the speed change of the inertia phase needs at least
+t_min = J_in |dw| / T, with J_in = Je + 0.10 kg m2 (the gear-train members that turn with the
+input while both shifting elements slip: the rig's input accelerates at 220 rad/s2 under 100 N m
+with both open, 100 / 220 - 0.35 = 0.10) and T the torque that can change the input speed:
+
+* power-on upshift: what the oncoming element may pull with, max(2 (1 + inertiaPhaseMargin)
+  max(Te, minReferenceTorque), pullTorque), less the engine torque left after the reduction;
+* power-off upshift: pullTorque plus the engine's drag;
+* power-on downshift: Te plus the oncoming element's help, pullTorque;
+* coast downshift: pullTorque less the engine's drag.
+
+A controller that follows a smooth trajectory takes longer than the bang-bang t_min: the bound
+used is fill (pulse + hold) + torque phase + end phase + 1.5 t_min, where that exceeds 1.0 s. E.g.
+a coast 6 -> 4 at 2500 rpm: dw = 262 (1.156 / 0.677 - 1) = 185 rad/s, T = 120 - 15 = 105 N m,
+t_min = 0.45 x 185 / 105 = 0.79 s: no calibration with pullTorque = 120 N m shifts it in 1.0 s.
+A larger pullTorque buys time with a deeper torque hole.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from test_gearbox_support import (  # noqa: F401 (fixtures)
+    GEAR_ELEMENTS, H, closed_form_ratio, gearbox_fmu, gearbox_md, gearbox_unzipdir,
+    make_gearbox, start_drivetrain,
+)
+from test_hybrid_support import HybridLoop, hybrid_fmu, hybrid_md, hybrid_unzipdir, make_hybrid  # noqa: F401
+
+RPM = np.pi / 30.0
+JE, JV, DRAG = 0.35, 25.0, 15.0
+J_IN = JE + 0.10  # kg m2, see the module docstring
+K0 = int(round(0.3 / H))  # the demand changes before this step
+MAX_DURATION = 1.0  # s
+MAX_FLARE = 200.0  # rpm
+MAX_JERK = 10.0  # m/s3, part load, default vehicle
+
+
+def _start(md, name: str) -> float:
+    return float(next(v.start for v in md.modelVariables if v.name == name))
+
+
+def run_shift(make_gearbox, a: int, b: int, te: float, rpm: float, t_run: float = 2.2) -> dict:
+    dt = start_drivetrain(make_gearbox, a, rpm * RPM, Je=JE, Te=te, Jv=JV, road=(DRAG, 0.0, 0.0),
+                          name=f"shift-{a}{b}")
+    dt.run(0.3 + t_run, {K0: {"gearDemand": b}})
+    r = dt.result()
+    dt.inst.free()
+    on = sorted(GEAR_ELEMENTS[b] - GEAR_ELEMENTS[a])[0]
+    active = r["shiftActive"][K0 + 1:]
+    out = dict(done=not active.all(), oncoming=on)
+    if not out["done"]:
+        return out
+    kend = K0 + 1 + int(np.argmin(active))
+    state = r[f"{on}.state"][K0:]
+    out.update(
+        duration=float(r["lastShiftDuration"][kend]),
+        inertia=float(r["lastShiftInertiaPhaseTime"][kend]),
+        torque_phase=float(r["lastShiftTorquePhaseTime"][kend]),
+        flare_rpm=float(r["lastShiftFlare"][kend]) / RPM,
+        tie_up=bool(r["lastShiftTieUp"][kend]) or bool(r["tieUp"][K0:].any()),
+        locks=int(np.sum((state[1:] == 2) & (state[:-1] != 2))),
+        gear_after=int(r["gear"][-1]),
+        count=int(r["shiftCount"][-1]),
+    )
+    return out
+
+
+def duration_limit(kind: str, a: int, b: int, te: float, rpm: float, md) -> float:
+    """1.0 s, or the bound of the module docstring where 1.0 s is out of reach."""
+    p = {n: _start(md, f"shift.{n}") for n in [
+        "fillPulseTime", "fillHoldTime", "torquePhaseTime", "downshiftTorquePhaseTime", "endTime",
+        "pullTorque", "inertiaPhaseMargin", "torqueReductionFraction", "minReferenceTorque"]}
+    dw = rpm * RPM * abs(1.0 - closed_form_ratio(b) / closed_form_ratio(a))
+    if kind == "up":
+        pull = max(2.0 * (1.0 + p["inertiaPhaseMargin"]) * max(te, p["minReferenceTorque"]), p["pullTorque"])
+        torque = pull - (1.0 - p["torqueReductionFraction"]) * te
+    elif kind == "off-up":
+        torque = p["pullTorque"] + abs(te)
+    elif kind == "kick":
+        torque = te + p["pullTorque"]
+    else:
+        torque = p["pullTorque"] - abs(te)
+    handover = p["downshiftTorquePhaseTime"] if kind == "kick" else p["torquePhaseTime"]
+    fixed = p["fillPulseTime"] + p["fillHoldTime"] + handover + p["endTime"]
+    return max(MAX_DURATION, fixed + 1.5 * J_IN * dw / torque)
+
+
+def check_targets(s: dict, name: str, limit: float) -> None:
+    assert s["done"], f"{name}: still shifting 2.2 s after the demand"
+    assert s["count"] == 1, f"{name}: shiftCount {s['count']} (one shift expected)"
+    assert s["duration"] <= limit, f"{name}: {s['duration']:.3f} s > {limit:.3f} s"
+    assert s["locks"] == 1, f"{name}: the oncoming {s['oncoming']} locked {s['locks']} times"
+    assert not s["tie_up"], f"{name}: tie-up"
+    assert s["flare_rpm"] <= MAX_FLARE, f"{name}: flare {s['flare_rpm']:.0f} rpm > {MAX_FLARE} rpm"
+
+
+# --------------------------------------------------------------------------------------------
+# The issue's cases: power-on 2 -> 1 and 3 -> 2 at 100 N m took 1.97 s and 1.4 s (the off-going
+# element held, the inertia phase ran into its timeout).
+
+
+@pytest.mark.parametrize("a,b", [(2, 1), (3, 2)], ids=["2to1", "3to2"])
+def test_rig_power_on_downshift_within_one_second(make_gearbox, gearbox_md, a, b):
+    s = run_shift(make_gearbox, a, b, 100.0, 2000.0)
+    name = f"power-on {a} -> {b} at 100 N m, 2000 rpm"
+    check_targets(s, name, MAX_DURATION)
+    timeout = _start(gearbox_md, "shift.inertiaPhaseTimeout")
+    assert s["inertia"] < 0.5 * timeout, f"{name}: inertia phase {s['inertia']:.3f} s (timeout {timeout} s)"
+    assert s["gear_after"] == b
+
+
+# --------------------------------------------------------------------------------------------
+# A sample of the map: the four shift types, every single-step pair, the one-element skip
+# shifts 6<->4, 5<->3, 4<->2, loads from overrun (-15 N m) and zero to full (300 N m), low to
+# high speeds.
+
+SAMPLE = [
+    # power-on upshifts
+    ("up", 1, 2, 100, 1500), ("up", 1, 2, 300, 2500), ("up", 2, 3, 250, 3000), ("up", 3, 4, 20, 4500),
+    ("up", 4, 5, 100, 3000), ("up", 5, 6, 250, 1500), ("up", 2, 4, 100, 3000), ("up", 3, 5, 250, 1500),
+    ("up", 4, 6, 20, 4500),
+    # power-off upshifts (engine overrun and zero torque)
+    ("off-up", 2, 3, -15, 1500), ("off-up", 4, 5, -15, 3000), ("off-up", 3, 5, -15, 3000),
+    ("off-up", 5, 6, 0, 3000), ("off-up", 1, 2, 0, 2500), ("off-up", 3, 4, -15, 2000),
+    # power-on downshifts (kickdown)
+    ("kick", 2, 1, 300, 1200), ("kick", 3, 2, 30, 3000), ("kick", 4, 3, 250, 1200),
+    ("kick", 5, 4, 100, 2000), ("kick", 6, 5, 30, 2000), ("kick", 4, 2, 250, 2000),
+    ("kick", 5, 3, 100, 1200), ("kick", 6, 4, 30, 3000), ("kick", 6, 4, 300, 2000),
+    # coast downshifts
+    ("coast", 2, 1, -15, 1200), ("coast", 3, 2, -15, 2500), ("coast", 4, 3, -15, 1200),
+    ("coast", 5, 4, -15, 2500), ("coast", 6, 5, -15, 1200), ("coast", 4, 2, -15, 2500),
+    ("coast", 5, 3, -15, 1200), ("coast", 6, 4, -15, 2500),
+]
+
+
+@pytest.mark.parametrize("kind,a,b,te,rpm", SAMPLE, ids=[f"{k}-{a}to{b}-{t}Nm-{r}rpm" for k, a, b, t, r in SAMPLE])
+def test_shift_map_sample_meets_the_targets(make_gearbox, gearbox_md, kind, a, b, te, rpm):
+    s = run_shift(make_gearbox, a, b, float(te), float(rpm))
+    limit = duration_limit(kind, a, b, float(te), float(rpm), gearbox_md)
+    check_targets(s, f"{kind} {a} -> {b} at {te} N m, {rpm} rpm", limit)
+    assert s["gear_after"] == b
+
+
+def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):
+    """The bound only relaxes the target where the physics does: a mid-load upshift and a
+    kickdown at 100 N m from 2000 rpm keep 1.0 s."""
+    assert duration_limit("up", 2, 3, 100.0, 3000.0, gearbox_md) == MAX_DURATION
+    assert duration_limit("kick", 2, 1, 100.0, 2000.0, gearbox_md) == MAX_DURATION
+    assert duration_limit("coast", 6, 4, -15.0, 2500.0, gearbox_md) > 1.4
+
+
+# --------------------------------------------------------------------------------------------
+# Peak longitudinal jerk of the default vehicle (HybridVehicle, electric drive through the closed
+# K0, the MG torque as the load) at part load.
+
+UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0), (5, 6, 30.0, 25.0)]
+DOWNSHIFTS_PART_LOAD_MET = [(6, 5, 30.0, 25.0)]
+DOWNSHIFTS_PART_LOAD_NOT_MET = [(3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
+
+
+def hybrid_shift(make_hybrid, a: int, b: int, mg: float, v: float) -> dict:
+    inst = make_hybrid(f"jerk-{a}{b}", values={"vehicle.speedStart": v, "gearDemand": a,
+                                               "k0SolenoidCurrent": 1.0, "mgTorqueRequest": mg})
+    loop = HybridLoop(inst)
+    loop.run(0.5, H)
+    loop.step(H, {"gearDemand": b})
+    loop.run(2.0, H)
+    last = dict(loop.last)
+    inst.free()
+    return last
+
+
+@pytest.mark.parametrize("a,b,mg,v", UPSHIFTS_PART_LOAD, ids=[f"{a}to{b}" for a, b, _, _ in UPSHIFTS_PART_LOAD])
+def test_part_load_upshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v):
+    last = hybrid_shift(make_hybrid, a, b, mg, v)
+    assert last["shiftCount"] == 1 and last["gear"] == b
+    assert last["lastShiftDuration"] <= MAX_DURATION
+    assert not last["lastShiftTieUp"]
+    assert 0.0 < last["lastShiftPeakJerk"] <= MAX_JERK, (
+        f"{a} -> {b} at MG {mg} N m, {v} m/s: peak jerk {last['lastShiftPeakJerk']:.1f} m/s3")
+
+
+@pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_MET, ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_MET])
+def test_part_load_power_on_downshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v):
+    last = hybrid_shift(make_hybrid, a, b, mg, v)
+    assert last["shiftCount"] == 1 and last["gear"] == b
+    assert 0.0 < last["lastShiftPeakJerk"] <= MAX_JERK
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "not met: at the lock of the oncoming element the output torque returns to the new gear's "
+    "within about 50 ms (measured 19 and 42 m/s3); a slower torque rise after the lock is open"))
+@pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_NOT_MET,
+                         ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_NOT_MET])
+def test_part_load_power_on_downshift_jerk_not_yet_met(make_hybrid, a, b, mg, v):
+    last = hybrid_shift(make_hybrid, a, b, mg, v)
+    assert last["shiftCount"] == 1 and last["gear"] == b
+    assert last["lastShiftPeakJerk"] <= MAX_JERK
