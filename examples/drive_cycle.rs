@@ -758,6 +758,14 @@ const RECORD: &[(&str, Fmu)] = &[
     ("k0Locked", Fmu::Vehicle),
     ("transmissionLock", Fmu::Controller),
     ("neutral", Fmu::Controller),
+    // The metrics of the last completed shift (each completed shift's figures stay until the
+    // next one ends, so 10 Hz rows catch every shift of a drive cycle).
+    ("shiftCount", Fmu::Vehicle),
+    ("lastShiftDuration", Fmu::Vehicle),
+    ("lastShiftInertiaPhaseTime", Fmu::Vehicle),
+    ("lastShiftPeakJerk", Fmu::Vehicle),
+    ("lastShiftFlare", Fmu::Vehicle),
+    ("lastShiftTieUp", Fmu::Vehicle),
     ("energy.fuel", Fmu::Vehicle),
     ("energy.battery", Fmu::Vehicle),
     ("energy.road", Fmu::Vehicle),

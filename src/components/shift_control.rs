@@ -586,12 +586,19 @@ impl ShiftControl {
                 // speed; `dir` turns the error into "the oncoming element must transmit more".
                 let (w_from, w_to) = Self::synchronous(fb, tr);
                 let x = tr.phase_time / cal.inertia_phase_time;
-                let target = w_from + (w_to - w_from) * smooth_step(x);
                 let dir = if tr.from.number() < tr.to.number() {
                     1.0
                 } else {
                     -1.0
                 };
+                // The trajectory ends at synchronous with zero slope (a soft lock). Should the
+                // input still be off when it is over (a rising engine torque is a ramp the PI
+                // follows with a lag), the target moves on `sync_speed_tolerance` past
+                // synchronous within another trajectory time, so that the slip goes
+                // through zero and the element locks.
+                let past_end = (x - 1.0).clamp(0.0, 1.0);
+                let target = w_from + (w_to - w_from) * smooth_step(x)
+                    - dir * cal.sync_speed_tolerance * smooth_step(past_end);
                 let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
                 // A power-on upshift asks the engine for a torque reduction; a coast shift has
                 // no engine torque to reduce.
@@ -614,10 +621,17 @@ impl ShiftControl {
                 // Past the new synchronous speed (the input ran through it on its own, e.g. an
                 // engine dragging itself down in a power-off upshift) the oncoming element must
                 // carry the load to lock, whatever the trajectory says.
-                if dir * (fb.input_speed - w_to) <= 0.0 {
+                let past = -dir * (fb.input_speed - w_to);
+                if past >= 0.0 {
                     u = u.max(t_ref * (1.0 + cal.torque_margin));
                 }
                 self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
+                // Driven on through synchronous by far more than the tolerance (a hybrid
+                // controller that cuts the engine and regenerates in the middle of the shift):
+                // lock it firmly.
+                if past > cal.sync_speed_tolerance {
+                    self.currents[n] = cal.hold_current;
+                }
                 self.torque_reduction_request = reduction;
                 if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
                     self.torque_reduction_request = 0.0;
