@@ -847,6 +847,15 @@ mod tests {
     }
 
     #[test]
+    fn the_trajectory_must_end_before_the_timeout() {
+        let mut cal = calibration();
+        assert!(cal.validate("").is_ok());
+        cal.inertia_phase_time = cal.inertia_phase_timeout;
+        let e = cal.validate("gearbox.").unwrap_err();
+        assert!(e.contains("gearbox.shift.inertiaPhaseTime"), "{e}");
+    }
+
+    #[test]
     fn smooth_step_starts_and_ends_flat() {
         assert_eq!(smooth_step(0.0), 0.0);
         assert_eq!(smooth_step(1.0), 1.0);
