@@ -119,7 +119,7 @@ mod tests {
         );
         assert_eq!(
             tunables_reach_the_model::<hybrid_controller::HybridController>(),
-            20
+            22
         );
     }
 }
