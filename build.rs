@@ -29,6 +29,8 @@ struct Var {
 struct Md {
     model_name: String,
     guid: String,
+    /// The FMI 3.0 instantiationToken.
+    token: String,
     version: String,
     model_identifier: String,
     units: HashSet<String>,
@@ -68,6 +70,8 @@ fn parse(path: &Path) -> Md {
     // packaged XML with), so the binary and the .fmu always agree.
     let (guid, text) =
         fmi_interface::guid::stamp(&source).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let token = fmi_interface::guid::instantiation_token(&source)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut reader = Reader::from_str(&text);
     let mut md = Md::default();
     let mut section = String::new();
@@ -101,6 +105,7 @@ fn parse(path: &Path) -> Md {
                 md.model_name = a["modelName"].clone();
                 md.guid = a["guid"].clone();
                 assert_eq!(md.guid, guid, "{}: derived GUID not found", path.display());
+                md.token = token.clone();
                 md.version = a.get("version").cloned().unwrap_or_default();
                 assert_eq!(
                     a["fmiVersion"],
@@ -374,7 +379,8 @@ fn generate(md: &Md) -> String {
         md.model_identifier
     )
     .unwrap();
-    writeln!(s, "pub const GUID: &str = {:?};\n", md.guid).unwrap();
+    writeln!(s, "pub const GUID: &str = {:?};", md.guid).unwrap();
+    writeln!(s, "pub const INSTANTIATION_TOKEN: &str = {:?};\n", md.token).unwrap();
     writeln!(s, "static VARIABLES: [VariableInfo; {}] = [", md.vars.len()).unwrap();
     for (i, v) in md.vars.iter().enumerate() {
         let causality = match v.causality.as_str() {
@@ -429,7 +435,7 @@ fn generate(md: &Md) -> String {
     .unwrap();
     writeln!(
         s,
-        "pub static INFO: ModelInfo = ModelInfo {{ model_name: MODEL_NAME, guid: GUID, version: {:?}, variables: &VARIABLES, by_value_reference: &BY_VALUE_REFERENCE, log_categories: &LOG_CATEGORIES, n_real: {}, n_integer: {}, n_boolean: {} }};\n",
+        "pub static INFO: ModelInfo = ModelInfo {{ model_name: MODEL_NAME, guid: GUID, instantiation_token: INSTANTIATION_TOKEN, version: {:?}, variables: &VARIABLES, by_value_reference: &BY_VALUE_REFERENCE, log_categories: &LOG_CATEGORIES, n_real: {}, n_integer: {}, n_boolean: {} }};\n",
         md.version,
         counts.get("Real").copied().unwrap_or(0),
         counts.get("Integer").copied().unwrap_or(0),
@@ -517,14 +523,14 @@ fn link_arguments(out_dir: &Path) {
     let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
     let family = std::env::var("CARGO_CFG_TARGET_FAMILY").unwrap_or_default();
     if os == "windows" {
-        // Export exactly the FMI functions. Without a module-definition file, the mingw-mode
+        // Export exactly the FMI 2.0 and FMI 3.0 functions. Without a module-definition file, the mingw-mode
         // linker of zig exports every global symbol of the Rust runtime (about 4,000).
         let def = out_dir.join("exports.def");
         std::fs::write(
             &def,
             fmi_interface::functions::module_definition(
                 "powertrain_fmu.dll",
-                &fmi_interface::functions::FMI2_CO_SIMULATION,
+                &fmi_interface::functions::exported(),
             ),
         )
         .expect("cannot write exports.def");

@@ -24,6 +24,10 @@ pub trait Log {
     /// Whether messages of this category are wanted, so that a model can skip formatting them.
     fn enabled(&self, category: LogCategory) -> bool;
     fn log(&mut self, category: LogCategory, message: &str);
+    /// A discrete event happened in the current step (what [`log_event!`] reports, and an
+    /// engine stall): a master may want to synchronise on it (FMI 3.0 early return). Called
+    /// whether or not the event's message is wanted.
+    fn discrete_event(&mut self) {}
 }
 
 /// A log that discards everything: for unit tests and benchmarks that call models directly.
@@ -39,11 +43,12 @@ impl Log for NoLog {
 /// Logs an event only when the category is enabled (the message is not even formatted otherwise).
 #[macro_export]
 macro_rules! log_event {
-    ($log:expr, $($arg:tt)*) => {
+    ($log:expr, $($arg:tt)*) => {{
+        $log.discrete_event();
         if $log.enabled($crate::model::LogCategory::Events) {
             $log.log($crate::model::LogCategory::Events, &format!($($arg)*));
         }
-    };
+    }};
 }
 
 /// Logs a warning only when warnings are enabled.
@@ -65,7 +70,7 @@ pub trait ModelVisitor {
     fn visit<M: Model>(self) -> Self::Output;
 }
 
-/// A simulation model that can be exported as an FMI 2.0 co-simulation FMU.
+/// A simulation model that can be exported as an FMI 2.0 and an FMI 3.0 co-simulation FMU.
 ///
 /// `Clone` and serde give the FMU state: a clone of the model plus the [`Values`] is everything
 /// needed to continue a simulation bit-identically.

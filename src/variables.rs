@@ -92,6 +92,8 @@ impl VariableInfo {
 pub struct ModelInfo {
     pub model_name: &'static str,
     pub guid: &'static str,
+    /// The FMI 3.0 instantiationToken, derived from the same source description as the GUID.
+    pub instantiation_token: &'static str,
     pub version: &'static str,
     pub variables: &'static [VariableInfo],
     /// For each value reference, the position in `variables`, or `u32::MAX`.

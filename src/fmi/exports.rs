@@ -3,110 +3,31 @@
 //! `catch_unwind` (a panic never crosses the C boundary) and turns any failure into a logged
 //! message and an error status.
 
-use super::instance::{CallResult, Component};
-use super::logger::{self, Logger};
-use super::registry::Create;
-use super::state_machine::Call;
 use super::types::*;
+use crate::fmi_common::guard::{
+    self, c_str, caught, install_panic_hook, panic_message, slice, slice_mut,
+};
+use crate::fmi_common::instance::{CallResult, Component, Interface};
+use crate::fmi_common::logger::Logger;
+use crate::fmi_common::registry::Create;
+use crate::fmi_common::state_machine::Call;
 use crate::models;
-use std::ffi::CStr;
 use std::os::raw::c_char;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// What an `fmi2Component` points to. The magic number lets us refuse a pointer that is not an
-/// instance of this library (or one already freed) instead of crashing on it.
-#[repr(C)]
-struct ComponentBox {
-    magic: u64,
-    inner: Box<dyn Component>,
-}
+/// The FMI 2.0 flavour of the shared guard: its own magic number, so that an FMI 3.0
+/// instance handed to an `fmi2*` function is refused.
+struct Fmi2;
 
-const COMPONENT_MAGIC: u64 = 0x5054_464d_5549_4e53; // "PTFMUINS"
-const FREED_MAGIC: u64 = 0xdead_dead_dead_dead;
-
-/// Where the last panic on this thread happened, as "file:line" in a fixed buffer (a plain
-/// `Copy` value: no thread-local destructor, so the library can still be unloaded).
-#[derive(Clone, Copy)]
-struct PanicLocation {
-    text: [u8; 160],
-    len: usize,
-}
-
-thread_local! {
-    static LAST_PANIC: std::cell::Cell<Option<PanicLocation>> = const { std::cell::Cell::new(None) };
-    /// Depth of FMI calls on this thread: the hook keeps quiet only inside them.
-    static IN_CALL: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
-}
-
-/// `catch_unwind` for the body of an FMI call, marked so that the panic hook knows the panic
-/// is ours (and caught).
-fn caught<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    IN_CALL.with(|d| d.set(d.get() + 1));
-    let r = catch_unwind(AssertUnwindSafe(f));
-    IN_CALL.with(|d| d.set(d.get() - 1));
-    r
-}
-
-/// Replaces the default panic output on stderr (the host's, not ours) by a note of the
-/// location, which `guarded` adds to the message it sends through the host's logger.
-/// The hook belongs to this library's copy of the Rust runtime only.
-fn install_panic_hook() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        // A panic outside our calls (in a Rust host sharing this runtime) still reaches the
-        // host's own hook.
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if IN_CALL.with(|d| d.get()) == 0 {
-                previous(info);
-                return;
-            }
-            if let Some(l) = info.location() {
-                let s = format!("{}:{}", l.file(), l.line());
-                let mut text = [0u8; 160];
-                let len = s.len().min(text.len());
-                text[..len].copy_from_slice(&s.as_bytes()[..len]);
-                LAST_PANIC.with(|c| c.set(Some(PanicLocation { text, len })));
-            }
-        }));
-    });
-}
-
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    let what = if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic".to_string()
-    };
-    match LAST_PANIC.with(|c| c.take()) {
-        Some(l) => format!("{what} (at {})", String::from_utf8_lossy(&l.text[..l.len])),
-        None => what,
-    }
-}
-
-/// # Safety
-/// `c` must be null or a pointer returned by `fmi2Instantiate` (live or freed-but-unreused).
-unsafe fn component<'a>(c: fmi2Component, function: &str) -> Option<&'a mut dyn Component> {
-    if c.is_null() {
-        eprintln!("powertrain-fmu: {function}: the fmi2Component is NULL");
-        return None;
-    }
-    // SAFETY: per the contract, c points to a ComponentBox we allocated; the magic number is
-    // checked before anything else is used.
-    let b = unsafe { &mut *(c as *mut ComponentBox) };
-    if b.magic != COMPONENT_MAGIC {
-        eprintln!("powertrain-fmu: {function}: not a live instance of this FMU");
-        return None;
-    }
-    Some(b.inner.as_mut())
+impl guard::Api for Fmi2 {
+    const MAGIC: u64 = 0x5054_464d_5549_4e53; // "PTFMUINS"
+    const HANDLE: &'static str = "fmi2Component";
+    type Extra = ();
 }
 
 /// Runs `f` on the instance behind `c` with all the guards. `call` is the state-machine rule.
 ///
 /// # Safety
-/// As for [`component`].
+/// `c` must be null or a pointer returned by `fmi2Instantiate` (live or freed-but-unreused).
 unsafe fn guarded(
     c: fmi2Component,
     function: &str,
@@ -114,67 +35,7 @@ unsafe fn guarded(
     f: impl FnOnce(&mut dyn Component) -> CallResult,
 ) -> fmi2Status {
     // SAFETY: forwarded.
-    let Some(comp) = (unsafe { component(c, function) }) else {
-        return Status::Error.c();
-    };
-    if comp.logger().is_enabled(logger::CALLS) {
-        comp.logger().log(Status::Ok, logger::CALLS, function);
-    }
-    if let Some(call) = call {
-        if let Err(msg) = comp.check(call) {
-            return comp.fail(function, &msg, false).c();
-        }
-    }
-    let result = caught(|| f(&mut *comp));
-    match result {
-        Ok(Ok(status)) => status.c(),
-        Ok(Err(msg)) => comp.fail(function, &msg, false).c(),
-        Err(payload) => {
-            let msg = format!(
-                "internal error (panic): {}",
-                panic_message(payload.as_ref())
-            );
-            comp.fail(function, &msg, false).c()
-        }
-    }
-}
-
-/// A slice from a C array; NULL is allowed only for an empty array.
-///
-/// # Safety
-/// A non-null `p` must point to `n` valid, initialized elements.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL but {n} elements were announced"));
-    }
-    // SAFETY: non-null and, by the caller's contract, n valid elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// # Safety
-/// A non-null `p` must point to `n` writable elements.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL but {n} elements were announced"));
-    }
-    // SAFETY: non-null and, by the caller's contract, n writable elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// # Safety
-/// A non-null `s` must be a NUL-terminated string.
-unsafe fn c_str(s: fmi2String) -> Option<String> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: non-null and NUL-terminated per the contract.
-    Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+    unsafe { guard::guarded::<Fmi2>(c, function, call, |b| f(b.inner.as_mut())) }
 }
 
 #[no_mangle]
@@ -236,7 +97,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(uri) => super::resource_location::to_path(&uri),
             None => Err("the host passed no fmuResourceLocation (NULL)".to_owned()),
         };
-        let inner = match models::find(&guid, Create { logger, resources }) {
+        let create = Create {
+            logger,
+            resources,
+            interface: Interface::Fmi2,
+        };
+        let inner = match models::find(&guid, create) {
             Ok(inner) => inner,
             Err(Create { logger, .. }) => {
                 logger.error(&format!(
@@ -245,11 +111,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return std::ptr::null_mut();
             }
         };
-        let b = Box::new(ComponentBox {
-            magic: COMPONENT_MAGIC,
-            inner,
-        });
-        Box::into_raw(b) as fmi2Component
+        guard::into_handle::<Fmi2>(inner, ())
     });
     result.unwrap_or_else(|payload| {
         eprintln!(
@@ -264,14 +126,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `c` must be null or an instance from fmi2Instantiate; it is invalid afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    // SAFETY: checked by `component` (null and magic).
-    if unsafe { component(c, "fmi2FreeInstance") }.is_none() {
-        return;
-    }
-    // SAFETY: c is a live ComponentBox allocated by Box::into_raw in fmi2Instantiate.
-    let mut b = unsafe { Box::from_raw(c as *mut ComponentBox) };
-    b.magic = FREED_MAGIC;
-    let _ = caught(move || drop(b));
+    // SAFETY: checked by `guard::free` (null and magic).
+    unsafe { guard::free::<Fmi2>(c, "fmi2FreeInstance") }
 }
 
 /// # Safety
@@ -422,7 +278,7 @@ pub unsafe extern "C" fn fmi2GetString(
     // SAFETY: vr holds nvr elements.
     unsafe {
         guarded(c, "fmi2GetString", Some(Call::Get), |comp| {
-            comp.check_string_references(slice(vr, nvr, "vr")?)
+            comp.check_no_variables_of(slice(vr, nvr, "vr")?, "String")
         })
     }
 }
@@ -439,7 +295,7 @@ pub unsafe extern "C" fn fmi2SetString(
     // SAFETY: vr holds nvr elements.
     unsafe {
         guarded(c, "fmi2SetString", Some(Call::Set), |comp| {
-            comp.check_string_references(slice(vr, nvr, "vr")?)
+            comp.check_no_variables_of(slice(vr, nvr, "vr")?, "String")
         })
     }
 }
@@ -800,6 +656,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi_common::logger;
 
     #[test]
     fn every_model_declares_the_log_categories_the_logger_uses() {

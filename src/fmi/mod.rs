@@ -1,15 +1,7 @@
-//! The FMI 2.0 co-simulation layer: C ABI, instance life cycle, state machine, logging and FMU
-//! state. It knows models only through [`crate::model::Model`] and nothing of physics.
-//! All `unsafe` code of the crate lives here.
+//! The FMI 2.0 co-simulation C layer: the `fmi2*` exports and the FMI 2.0 C types. The
+//! instance, state machine, FMU state and logging it shares with the FMI 3.0 layer live in
+//! [`crate::fmi_common`]; like that, it knows models only through [`crate::model::Model`].
 
 pub mod exports;
-pub mod fmu_state;
-pub mod instance;
-pub mod logger;
-pub mod registry;
 pub mod resource_location;
-pub mod state_machine;
 pub mod types;
-
-#[cfg(test)]
-mod tunable_tests;

@@ -18,25 +18,9 @@ pub type fmi2Byte = c_char;
 pub const FMI2_TRUE: fmi2Boolean = 1;
 pub const FMI2_FALSE: fmi2Boolean = 0;
 
-/// fmi2Status. The discriminants are fixed by the standard.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
+pub use crate::fmi_common::status::Status;
 
 pub type fmi2Status = c_int;
-
-impl Status {
-    pub fn c(self) -> fmi2Status {
-        self as fmi2Status
-    }
-}
 
 pub type fmi2Type = c_int;
 pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
@@ -48,18 +32,7 @@ pub const FMI2_PENDING_STATUS: fmi2StatusKind = 1;
 pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 pub const FMI2_TERMINATED: fmi2StatusKind = 3;
 
-/// The host's logger. The message is a printf format; we always pass "%s" and the text as the
-/// single argument, so that a '%' in a message can never be misread.
-pub type fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    ),
->;
+pub use crate::fmi_common::logger::fmi2CallbackLogger;
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
 pub type fmi2StepFinished = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>;

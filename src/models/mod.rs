@@ -27,8 +27,18 @@ macro_rules! models {
         /// Does `visitor`'s job with the model whose GUID is `guid`; gives the visitor back
         /// if no model has that GUID.
         pub fn find<V: ModelVisitor>(guid: &str, visitor: V) -> Result<V::Output, V> {
+            find_by(|info| info.guid, guid, visitor)
+        }
+
+        /// As [`find`], by another identity of the model (`key_of`, e.g. the FMI 3.0
+        /// instantiation token).
+        pub fn find_by<V: ModelVisitor>(
+            key_of: fn(&ModelInfo) -> &str,
+            key: &str,
+            visitor: V,
+        ) -> Result<V::Output, V> {
             $(
-                if <$model as Model>::info().guid == guid {
+                if key_of(<$model as Model>::info()) == key {
                     return Ok(visitor.visit::<$model>());
                 }
             )+

@@ -8,7 +8,7 @@ use zip::{CompressionMethod, DateTime, ZipArchive, ZipWriter};
 
 use std::process::Command;
 
-use fmi_interface::functions::FMI2_CO_SIMULATION;
+use fmi_interface::functions::{self, FMI2_CO_SIMULATION, FMI3_CO_SIMULATION};
 
 use crate::model::{self, ModelFile};
 use crate::platforms::{self, Build, Platform, PLATFORMS};
@@ -107,6 +107,14 @@ pub fn dist_for(scope: Scope) -> Result<Vec<PathBuf>> {
         write_fmu(&root, m, &binaries, platforms, &path)?;
         written.push(path);
     }
+    // The FMI 3.0 FMUs of the same models, from the same binaries.
+    written.extend(crate::dist3::write_all(
+        &root,
+        &models,
+        &binaries,
+        platforms,
+        &out_dir.join("fmi3"),
+    )?);
     // The closed loop (DriveCycle, HybridController, HybridVehicle) as an SSP, from the FMUs
     // just written.
     if let Some(path) = crate::ssp::write_system(&models, &out_dir)? {
@@ -183,14 +191,15 @@ fn build_platforms(platforms: &'static [Platform]) -> Result<Vec<PlatformBinary>
             Build::DarwinUniversal { rust_targets } => universal_binary(rust_targets)?,
         };
         let library = binary::inspect(&bytes).map_err(|e| format!("{label}: {e}"))?;
-        let checked = platforms::check(platform, &library, &FMI2_CO_SIMULATION)
+        let checked = platforms::check(platform, &library, &functions::exported())
             .map_err(|e| format!("{label}: {e}"))?;
         println!(
-            "{:<14} {:<10} {label}, {}: exports exactly the {} FMI 2.0 functions; {}",
+            "{:<14} {:<10} {label}, {}: exports exactly the {} FMI 2.0 and {} FMI 3.0 functions; {}",
             platform.fmi2_dir,
             util::size(bytes.len() as u64),
             library.format,
             FMI2_CO_SIMULATION.len(),
+            FMI3_CO_SIMULATION.len(),
             checked.summary
         );
         binaries.push(PlatformBinary { platform, bytes });
@@ -325,7 +334,7 @@ fn write_fmu(
 }
 
 /// Builds a zip in memory with fixed entry order, timestamps and permissions.
-fn zip_entries(entries: &[(&str, &[u8], u32)]) -> zip::result::ZipResult<Vec<u8>> {
+pub fn zip_entries(entries: &[(&str, &[u8], u32)]) -> zip::result::ZipResult<Vec<u8>> {
     let mut writer = ZipWriter::new(Cursor::new(Vec::new()));
     for (name, data, mode) in entries {
         let options = SimpleFileOptions::default()

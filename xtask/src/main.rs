@@ -6,7 +6,10 @@
 mod bench;
 mod binary;
 mod dist;
+mod dist3;
 mod doc;
+mod fmi3;
+mod fmi3_package;
 mod fuzz;
 mod libclang;
 mod memcheck;

@@ -4,7 +4,7 @@
 
 use std::io::{Cursor, Read};
 
-use fmi_interface::functions::FMI2_CO_SIMULATION;
+use fmi_interface::functions;
 use zip::ZipArchive;
 
 use crate::binary;
@@ -30,9 +30,63 @@ pub fn check_fmu(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
         );
         let data = read_entry(&mut archive, &name)?;
         let library = binary::inspect(&data).map_err(|e| format!("{name}: {e}"))?;
-        let checked = platforms::check(platform, &library, &FMI2_CO_SIMULATION)
+        let checked = platforms::check(platform, &library, &functions::exported())
             .map_err(|e| format!("{name}: {e}"))?;
         lines.push(format!("{name}: {}", checked.summary));
+    }
+    Ok(lines)
+}
+
+/// As [`check_fmu`] for an FMI 3.0 FMU: `binaries/<tuple>/` holds one thin library per
+/// architecture of each platform, each passing the platform's checks for its architecture;
+/// the model description is FMI 3.0 and the terminals and icon are there.
+pub fn check_fmu3(bytes: &[u8], platforms: &[Platform]) -> Result<Vec<String>> {
+    let mut archive =
+        ZipArchive::new(Cursor::new(bytes)).map_err(|e| format!("not a readable zip: {e}"))?;
+    let xml = read_entry(&mut archive, "modelDescription.xml")?;
+    let xml = String::from_utf8(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+    if !xml.contains("fmiVersion=\"3.0\"") {
+        return Err("modelDescription.xml is not FMI 3.0".into());
+    }
+    let identifier = xml
+        .split("modelIdentifier=\"")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .ok_or("modelDescription.xml has no modelIdentifier")?
+        .to_string();
+    for name in [
+        "documentation/index.html",
+        "terminalsAndIcons/terminalsAndIcons.xml",
+        "terminalsAndIcons/icon.png",
+    ] {
+        read_entry(&mut archive, name)?;
+    }
+    let mut lines = Vec::new();
+    for platform in platforms {
+        for (i, dir) in platform.fmi3_dirs.iter().enumerate() {
+            let name = format!("binaries/{dir}/{identifier}.{}", platform.extension);
+            let data = read_entry(&mut archive, &name)?;
+            let library = binary::inspect(&data).map_err(|e| format!("{name}: {e}"))?;
+            let checked =
+                platforms::check(&platform.fmi3_slice(i), &library, &functions::exported())
+                    .map_err(|e| format!("{name}: {e}"))?;
+            lines.push(format!("{name}: {}", checked.summary));
+        }
+    }
+    let stray: Vec<String> = archive
+        .file_names()
+        .filter(|n| n.starts_with("binaries/"))
+        .filter(|n| {
+            !platforms.iter().any(|p| {
+                p.fmi3_dirs
+                    .iter()
+                    .any(|d| *n == format!("binaries/{d}/{identifier}.{}", p.extension))
+            })
+        })
+        .map(str::to_string)
+        .collect();
+    if !stray.is_empty() {
+        return Err(format!("unexpected binaries: {}", stray.join(", ")));
     }
     Ok(lines)
 }

@@ -13,6 +13,10 @@ use crate::util::Result;
 pub struct Platform {
     /// Folder under `binaries/` in an FMI 2.0 archive.
     pub fmi2_dir: &'static str,
+    /// Folders under `binaries/` in an FMI 3.0 archive, one per architecture (in the order of
+    /// `architectures`): FMI 3.0's platform tuples put each architecture in its own folder,
+    /// so the universal macOS binary is packaged as its two thin libraries.
+    pub fmi3_dirs: &'static [&'static str],
     /// How the binary is built.
     pub build: Build,
     /// File extension of the library in the archive.
@@ -23,6 +27,7 @@ pub struct Platform {
     pub allowed: Dependencies,
 }
 
+#[derive(Clone)]
 pub enum Build {
     /// `cargo zigbuild --target zig_target` (a glibc version suffix pins the C library);
     /// cargo writes the library to `output` under the target directory.
@@ -40,6 +45,19 @@ pub enum Build {
 }
 
 impl Platform {
+    /// The platform of architecture `i` alone, as its FMI 3.0 folder holds it (for the
+    /// binary checks of a thin library).
+    pub fn fmi3_slice(&self, i: usize) -> Platform {
+        Platform {
+            fmi2_dir: self.fmi3_dirs[i],
+            fmi3_dirs: &self.fmi3_dirs[i..=i],
+            build: self.build.clone(),
+            extension: self.extension,
+            architectures: &self.architectures[i..=i],
+            allowed: self.allowed.clone(),
+        }
+    }
+
     /// The Rust targets `rustup target add` must provide for this platform.
     pub fn rust_targets(&self) -> Vec<&'static str> {
         match &self.build {
@@ -49,6 +67,7 @@ impl Platform {
     }
 }
 
+#[derive(Clone)]
 pub enum Dependencies {
     /// ELF: these sonames, and no glibc symbol version above `max_glibc`.
     Glibc {
@@ -102,6 +121,7 @@ pub const GLIBC_2_17: (u32, u32, u32) = (2, 17, 0);
 pub const PLATFORMS: &[Platform] = &[
     Platform {
         fmi2_dir: "linux64",
+        fmi3_dirs: &["x86_64-linux"],
         build: Build::Zig {
             zig_target: "x86_64-unknown-linux-gnu.2.17",
             rust_target: "x86_64-unknown-linux-gnu",
@@ -118,6 +138,7 @@ pub const PLATFORMS: &[Platform] = &[
         // FMI 2.0 names no aarch64 Linux folder; FMI 2.0.4 and the Reference FMUs use the
         // FMI 3.0 platform tuple for it (README: "Platforms").
         fmi2_dir: "aarch64-linux",
+        fmi3_dirs: &["aarch64-linux"],
         build: Build::Zig {
             zig_target: "aarch64-unknown-linux-gnu.2.17",
             rust_target: "aarch64-unknown-linux-gnu",
@@ -132,6 +153,7 @@ pub const PLATFORMS: &[Platform] = &[
     },
     Platform {
         fmi2_dir: "win64",
+        fmi3_dirs: &["x86_64-windows"],
         build: Build::Zig {
             zig_target: "x86_64-pc-windows-gnu",
             rust_target: "x86_64-pc-windows-gnu",
@@ -144,6 +166,7 @@ pub const PLATFORMS: &[Platform] = &[
     Platform {
         // One universal binary serves Intel and Apple silicon Macs.
         fmi2_dir: "darwin64",
+        fmi3_dirs: &["x86_64-darwin", "aarch64-darwin"],
         build: Build::DarwinUniversal {
             rust_targets: &["x86_64-apple-darwin", "aarch64-apple-darwin"],
         },

@@ -34,6 +34,17 @@ pub fn stamp(xml: &str) -> Result<(String, String), String> {
     Ok((guid, stamped))
 }
 
+/// The FMI 3.0 `instantiationToken` of the FMU generated from source description `xml`:
+/// derived like the GUID, from the same canonical form, with a domain tag so that the two
+/// differ (an FMI 2.0 instance and an FMI 3.0 instance of one model have different
+/// identities, and their FMU states cannot be mistaken for each other).
+pub fn instantiation_token(xml: &str) -> Result<String, String> {
+    let digest = canonical_digest(xml)?;
+    let mut hasher = Sha256::new();
+    field(&mut hasher, b"fmi3", &digest);
+    Ok(format_guid(&hasher.finalize().into()))
+}
+
 /// SHA-256 of the canonical form (see the module documentation).
 fn canonical_digest(xml: &str) -> Result<[u8; 32], String> {
     let mut reader = Reader::from_str(xml);

@@ -322,11 +322,14 @@ impl HybridVehicle {
                 "t = {t_end:.4} s: engine fires at {:.0} rpm",
                 w_eng * 9.549
             ),
-            IceEvent::Stalled => log_warning!(
-                log,
-                "t = {t_end:.4} s: engine stalls at {:.0} rpm",
-                w_eng * 9.549
-            ),
+            IceEvent::Stalled => {
+                log.discrete_event();
+                log_warning!(
+                    log,
+                    "t = {t_end:.4} s: engine stalls at {:.0} rpm",
+                    w_eng * 9.549
+                )
+            }
             IceEvent::SwitchedOff => log_event!(log, "t = {t_end:.4} s: engine switched off"),
             IceEvent::None => {}
         }

@@ -1,9 +1,9 @@
-//! FMU state: in-memory snapshots (fmi2GetFMUstate / fmi2SetFMUstate) and their serialized
-//! form (fmi2SerializeFMUstate / fmi2DeSerializeFMUstate).
+//! FMU state: in-memory snapshots (fmi2GetFMUstate / fmi3GetFMUState and the setters) and
+//! their serialized form (fmi2SerializeFMUstate / fmi3SerializeFMUState and back).
 //!
 //! A snapshot is a clone of everything an instance evolves: the state machine state, time,
 //! all variable values and the model. Restoring it continues the simulation bit-identically.
-//! The serialized form carries a header (magic, format version, model GUID, library version, a
+//! The serialized form carries a header (magic, format version, model GUID (FMI 2.0) or instantiation token (FMI 3.0), library version, a
 //! fingerprint of the state's struct layout) and a checksum, so that a state of another model,
 //! another build, or a damaged buffer is rejected. Serialized bytes are untrusted: decoding
 //! reads at most the payload's length (no allocation is sized from a count in the bytes), and
@@ -42,6 +42,8 @@ pub struct StateHeader {
     /// Address of the model's static `ModelInfo` in this copy of the library: unique per model
     /// and per loaded library, so a state from another model or another loaded copy is refused.
     pub model_tag: usize,
+    /// The C API (1: FMI 2.0, 2: FMI 3.0) of the instance that made it.
+    pub interface: u64,
 }
 
 pub const STATE_MAGIC: u64 = 0x5054_464d_5553_5431; // "PTFMUST1"

@@ -1,13 +1,15 @@
-//! One FMU instance: the FMI 2.0 life cycle and variable access around a [`Model`].
+//! One FMU instance: the life cycle and variable access around a [`Model`] that the FMI 2.0
+//! and FMI 3.0 C layers share (FMI 3.0 folds fmi2SetupExperiment into
+//! fmi3EnterInitializationMode and names StepComplete "Step Mode"; the rest is the same).
 //!
 //! Every method checks the state machine and its arguments first and changes nothing when it
-//! refuses a call; an error then moves the instance to the Error state (FMI 2.0: only get,
-//! FMU-state, reset and free calls are allowed there).
+//! refuses a call; an error then moves the instance to the Error state (only get, FMU-state,
+//! reset and free calls are allowed there).
 
 use super::fmu_state::{self, Snapshot, StateBox, StateHeader, STATE_MAGIC};
 use super::logger::{self, Logger};
 use super::state_machine::{Call, FmiState};
-use super::types::Status;
+use super::status::Status;
 use crate::model::{Log, LogCategory, Model, NoLog};
 use crate::number_text::Num;
 use crate::state_audit::audit;
@@ -17,6 +19,63 @@ use std::path::PathBuf;
 
 /// Result of the checked part of a call: `Err` is logged and moves the instance to Error.
 pub type CallResult = Result<Status, String>;
+
+/// The C API an instance was made through. Its FMU states carry it: a state of one API is
+/// refused by an instance of the other (their model descriptions, GUID and instantiation
+/// token, differ).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    Fmi2,
+    Fmi3,
+}
+
+impl Interface {
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::Fmi2 => "FMI 2.0",
+            Interface::Fmi3 => "FMI 3.0",
+        }
+    }
+
+    /// The identity of model `info` under this API: the GUID (FMI 2.0) or the instantiation
+    /// token (FMI 3.0), both derived from the same source description.
+    pub fn identity(self, info: &ModelInfo) -> &'static str {
+        match self {
+            Interface::Fmi2 => info.guid,
+            Interface::Fmi3 => info.instantiation_token,
+        }
+    }
+}
+
+/// How one communication step is split for an FMI 3.0 master that wants the internal steps
+/// (intermediate update) or an early return at events: `n` internal steps of `h`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepPlan {
+    pub time: f64,
+    pub step: f64,
+    pub n: usize,
+    pub h: f64,
+}
+
+impl StepPlan {
+    /// The time at the end of internal step `k` (0-based): the grid `time + (k+1)·h`, and
+    /// exactly `time + step` at the last one, as a whole step ends.
+    pub fn end_of(&self, k: usize) -> f64 {
+        if k + 1 == self.n {
+            self.time + self.step
+        } else {
+            self.time + (k + 1) as f64 * self.h
+        }
+    }
+}
+
+/// What one internal step reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SubstepResult {
+    pub status: Status,
+    /// A discrete event happened in it (the model logged one, see [`crate::model::Log`]).
+    pub event: bool,
+}
 
 /// The type-erased instance the C functions talk to.
 pub trait Component: Send {
@@ -43,9 +102,20 @@ pub trait Component: Send {
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> CallResult;
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> CallResult;
     fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> CallResult;
-    /// String variables: no model has any, so any value reference is unknown.
-    fn check_string_references(&self, vr: &[u32]) -> CallResult;
+    /// Variables of a type no model has (String; FMI 3.0's Float32, Int8, ..., Binary): any
+    /// value reference is unknown, or a variable of another type.
+    fn check_no_variables_of(&self, vr: &[u32], type_name: &str) -> CallResult;
+    /// Whether the model has internal steps ([`Component::plan_step`] can split a step).
+    fn splits_steps(&self) -> bool;
     fn do_step(&mut self, time: f64, step: f64, no_prior_state: bool) -> CallResult;
+    /// Checks a communication step as `do_step` does and splits it into the model's internal
+    /// steps (one step if the model has no `maxInternalStep`).
+    fn plan_step(&self, time: f64, step: f64) -> Result<StepPlan, String>;
+    /// Runs internal step `k` of `plan`: the same model call, on the same internal step, as
+    /// inside a whole `do_step` (so the results are the same bits); afterwards the outputs
+    /// and the time are those at [`StepPlan::end_of`]`(k)`.
+    fn do_substep(&mut self, plan: &StepPlan, k: usize) -> Result<SubstepResult, String>;
+    fn time(&self) -> f64;
     fn last_successful_time(&self) -> f64;
 
     /// Stores a snapshot in `reuse` (a state of ours) or in a new allocation; returns it.
@@ -68,6 +138,10 @@ pub trait Component: Send {
 
 pub struct Instance<M: Model> {
     logger: Logger,
+    interface: Interface,
+    /// Value index of the model's `maxInternalStep` parameter, if it has one: the internal
+    /// step [`Component::plan_step`] splits a communication step into.
+    max_internal_step: Option<usize>,
     state: FmiState,
     time: f64,
     start_time: f64,
@@ -87,9 +161,15 @@ pub struct Instance<M: Model> {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(logger: Logger, resources: Result<PathBuf, String>) -> Self {
+    pub fn new(logger: Logger, resources: Result<PathBuf, String>, interface: Interface) -> Self {
         Instance {
             logger,
+            interface,
+            max_internal_step: M::info()
+                .variables
+                .iter()
+                .find(|v| v.name == "maxInternalStep" && v.var_type == VarType::Real)
+                .map(|v| v.index),
             resources,
             state: FmiState::Instantiated,
             time: 0.0,
@@ -223,10 +303,7 @@ impl<M: Model> Instance<M> {
             return Ok(Status::Ok);
         };
         let model = self.model.as_mut().ok_or("no model: not initialized")?;
-        let mut log = ModelLog {
-            logger: &self.logger,
-            warnings: 0,
-        };
+        let mut log = ModelLog::new(&self.logger);
         match model.parameters_changed(&self.values, &mut log) {
             Ok(()) if log.warnings > 0 => Ok(Status::Warning),
             Ok(()) => Ok(Status::Ok),
@@ -265,6 +342,41 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The checks of a communication step (fmi2DoStep / fmi3DoStep arguments).
+    fn check_step(&self, time: f64, step: f64) -> Result<(), String> {
+        if !time.is_finite() {
+            return Err(format!(
+                "currentCommunicationPoint = {} is not finite",
+                Num(time)
+            ));
+        }
+        if !(step.is_finite() && step > 0.0) {
+            return Err(format!(
+                "communicationStepSize = {} must be a positive number",
+                Num(step)
+            ));
+        }
+        let tolerance = time_tolerance(self.time, step);
+        if (time - self.time).abs() > tolerance {
+            return Err(format!(
+                "currentCommunicationPoint = {} is not the current time {} of the FMU (allowed mismatch {} s)",
+                Num(time),
+                Num(self.time),
+                Num(tolerance)
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if time + step > stop + time_tolerance(stop, step) {
+                return Err(format!(
+                    "the step to {} would pass stopTime = {}",
+                    Num(time + step),
+                    Num(stop)
+                ));
+            }
+        }
+        Ok(())
+    }
+
     fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             state: self.state,
@@ -287,10 +399,11 @@ impl<M: Model> Instance<M> {
         self.model.clone_from(&s.model);
     }
 
-    fn header() -> StateHeader {
+    fn header(&self) -> StateHeader {
         StateHeader {
             magic: STATE_MAGIC,
             model_tag: M::info() as *const ModelInfo as usize,
+            interface: self.interface as u64 + 1,
         }
     }
 
@@ -298,14 +411,26 @@ impl<M: Model> Instance<M> {
     ///
     /// # Safety
     /// `state` must be null or point to at least a readable `StateHeader`.
-    unsafe fn as_state_box<'a>(state: *mut c_void) -> Result<&'a mut StateBox<M>, String> {
+    unsafe fn as_state_box<'a>(&self, state: *mut c_void) -> Result<&'a mut StateBox<M>, String> {
         if state.is_null() {
             return Err("the FMU state pointer is NULL".into());
         }
         // SAFETY: the caller guarantees a readable header; StateBox is repr(C) with the header
         // first, so reading it is valid for a state of any of our models.
         let header = unsafe { *(state as *const StateHeader) };
-        if header != Self::header() {
+        let ours = self.header();
+        if header.magic == ours.magic
+            && header.model_tag == ours.model_tag
+            && header.interface != ours.interface
+        {
+            return Err(format!(
+                "the FMU state was made by an instance of the other FMI version of {}: an {} instance takes only {} states",
+                M::info().model_name,
+                self.interface.name(),
+                self.interface.name()
+            ));
+        }
+        if header != ours {
             return Err(format!(
                 "the FMU state was not made by this {} FMU (another model, another loaded copy, or freed)",
                 M::info().model_name
@@ -418,6 +543,17 @@ impl<M: Model> Instance<M> {
 struct ModelLog<'a> {
     logger: &'a Logger,
     warnings: usize,
+    events: usize,
+}
+
+impl<'a> ModelLog<'a> {
+    fn new(logger: &'a Logger) -> Self {
+        ModelLog {
+            logger,
+            warnings: 0,
+            events: 0,
+        }
+    }
 }
 
 impl Log for ModelLog<'_> {
@@ -426,6 +562,9 @@ impl Log for ModelLog<'_> {
             LogCategory::Events => self.logger.is_enabled(logger::EVENTS),
             LogCategory::Warning => true,
         }
+    }
+    fn discrete_event(&mut self) {
+        self.events += 1;
     }
     fn log(&mut self, category: LogCategory, message: &str) {
         match category {
@@ -511,7 +650,11 @@ impl<M: Model> Component for Instance<M> {
     }
 
     fn check(&self, call: Call) -> Result<(), String> {
-        call.check(self.state)
+        call.check(self.state).map_err(|e| match self.interface {
+            Interface::Fmi2 => e,
+            // FMI 3.0 calls FMI 2.0's StepComplete state "Step Mode".
+            Interface::Fmi3 => e.replace("StepComplete", "StepMode"),
+        })
     }
 
     fn setup_experiment(
@@ -549,10 +692,7 @@ impl<M: Model> Component for Instance<M> {
 
     fn exit_initialization_mode(&mut self) -> CallResult {
         Self::check_parameters(&self.values)?;
-        let mut log = ModelLog {
-            logger: &self.logger,
-            warnings: 0,
-        };
+        let mut log = ModelLog::new(&self.logger);
         let resources = self.resources.as_deref().map_err(String::as_str);
         let model =
             M::initialize_with_resources(&mut self.values, self.start_time, resources, &mut log)?;
@@ -659,53 +799,32 @@ impl<M: Model> Component for Instance<M> {
         self.hand_over_tuned(before)
     }
 
-    fn check_string_references(&self, vr: &[u32]) -> CallResult {
-        match vr.first() {
-            None => Ok(Status::Ok),
-            Some(r) => Err(format!(
-                "unknown value reference {r}: model {} has no String variables",
-                self.info().model_name
-            )),
-        }
+    fn check_no_variables_of(&self, vr: &[u32], type_name: &str) -> CallResult {
+        let Some(r) = vr.first() else {
+            return Ok(Status::Ok);
+        };
+        let info = self.info();
+        Err(match info.variable(*r) {
+            Some(v) => format!(
+                "value reference {r} is {} of type {:?}, not {type_name}: model {} has no {type_name} variables",
+                v.name, v.var_type, info.model_name
+            ),
+            None => format!(
+                "unknown value reference {r}: model {} has no {type_name} variables",
+                info.model_name
+            ),
+        })
+    }
+
+    fn splits_steps(&self) -> bool {
+        self.max_internal_step.is_some()
     }
 
     fn do_step(&mut self, time: f64, step: f64, _no_prior_state: bool) -> CallResult {
         // noSetFMUStatePriorToCurrentPoint needs no action: this FMU keeps no history to drop.
-        if !time.is_finite() {
-            return Err(format!(
-                "currentCommunicationPoint = {} is not finite",
-                Num(time)
-            ));
-        }
-        if !(step.is_finite() && step > 0.0) {
-            return Err(format!(
-                "communicationStepSize = {} must be a positive number",
-                Num(step)
-            ));
-        }
-        let tolerance = time_tolerance(self.time, step);
-        if (time - self.time).abs() > tolerance {
-            return Err(format!(
-                "currentCommunicationPoint = {} is not the current time {} of the FMU (allowed mismatch {} s)",
-                Num(time),
-                Num(self.time),
-                Num(tolerance)
-            ));
-        }
-        if let Some(stop) = self.stop_time {
-            if time + step > stop + time_tolerance(stop, step) {
-                return Err(format!(
-                    "the step to {} would pass stopTime = {}",
-                    Num(time + step),
-                    Num(stop)
-                ));
-            }
-        }
+        self.check_step(time, step)?;
         let model = self.model.as_mut().ok_or("no model: not initialized")?;
-        let mut log = ModelLog {
-            logger: &self.logger,
-            warnings: 0,
-        };
+        let mut log = ModelLog::new(&self.logger);
         model.do_step(&mut self.values, time, step, &mut log)?;
         let warned = log.warnings > 0;
         check_finite_outputs(self.info(), &self.values, &self.real_outputs)?;
@@ -718,6 +837,63 @@ impl<M: Model> Component for Instance<M> {
         })
     }
 
+    fn plan_step(&self, time: f64, step: f64) -> Result<StepPlan, String> {
+        self.check_step(time, step)?;
+        let whole = StepPlan {
+            time,
+            step,
+            n: 1,
+            h: step,
+        };
+        let Some(index) = self.max_internal_step else {
+            return Ok(whole);
+        };
+        let max_step = self.values.reals[index];
+        let (n, h) = crate::model::substeps(step, max_step)?;
+        // Each internal step is handed to the model as a step of its own, which it must run
+        // as one internal step, as inside the whole step; if rounding made it two, the step
+        // is not split (the master then sees it whole, still correct).
+        match crate::model::substeps(h, max_step) {
+            Ok((1, _)) => Ok(StepPlan { time, step, n, h }),
+            _ => Ok(whole),
+        }
+    }
+
+    fn do_substep(&mut self, plan: &StepPlan, k: usize) -> Result<SubstepResult, String> {
+        let start = if k == 0 {
+            plan.time
+        } else {
+            plan.end_of(k - 1)
+        };
+        if (start - self.time).abs() > time_tolerance(self.time, plan.h) {
+            return Err(format!(
+                "internal step {k} starts at {} but the FMU is at {}",
+                Num(start),
+                Num(self.time)
+            ));
+        }
+        let model = self.model.as_mut().ok_or("no model: not initialized")?;
+        let mut log = ModelLog::new(&self.logger);
+        model.do_step(&mut self.values, start, plan.h, &mut log)?;
+        let (warned, events) = (log.warnings > 0, log.events > 0);
+        check_finite_outputs(self.info(), &self.values, &self.real_outputs)?;
+        self.time = plan.end_of(k);
+        self.last_successful_time = self.time;
+        let status = if warned {
+            Status::Warning
+        } else {
+            self.policy_status()
+        };
+        Ok(SubstepResult {
+            status,
+            event: events,
+        })
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+
     fn last_successful_time(&self) -> f64 {
         self.last_successful_time
     }
@@ -726,14 +902,14 @@ impl<M: Model> Component for Instance<M> {
         if !reuse.is_null() {
             // SAFETY: a non-null *FMUstate on input must be a state returned earlier (FMI 2.0,
             // fmi2GetFMUstate); as_state_box checks that it is ours before using it.
-            if let Ok(b) = unsafe { Self::as_state_box(reuse) } {
+            if let Ok(b) = unsafe { self.as_state_box(reuse) } {
                 b.snapshot = self.snapshot();
                 return Ok(reuse);
             }
             return Err("*FMUstate is not NULL and not a state of this FMU".into());
         }
         let b = Box::new(StateBox {
-            header: Self::header(),
+            header: self.header(),
             snapshot: self.snapshot(),
         });
         Ok(Box::into_raw(b) as *mut c_void)
@@ -741,7 +917,7 @@ impl<M: Model> Component for Instance<M> {
 
     unsafe fn set_fmu_state(&mut self, state: *mut c_void) -> CallResult {
         // SAFETY: forwarded from the caller's contract.
-        let b = unsafe { Self::as_state_box(state)? };
+        let b = unsafe { self.as_state_box(state)? };
         let snapshot = b.snapshot.clone();
         self.restore(&snapshot);
         // The restored inputs are the in-range values stored then: no excursion is running.
@@ -754,7 +930,7 @@ impl<M: Model> Component for Instance<M> {
             return Ok(Status::Ok);
         }
         // SAFETY: forwarded from the caller's contract; checked to be a StateBox<M>.
-        let b = unsafe { Self::as_state_box(state)? };
+        let b = unsafe { self.as_state_box(state)? };
         b.header.magic = 0;
         // SAFETY: the pointer came from Box::into_raw of a StateBox<M> (checked above).
         drop(unsafe { Box::from_raw(b as *mut StateBox<M>) });
@@ -763,17 +939,42 @@ impl<M: Model> Component for Instance<M> {
 
     unsafe fn serialize_fmu_state(&self, state: *mut c_void) -> Result<Vec<u8>, String> {
         // SAFETY: forwarded from the caller's contract.
-        let b = unsafe { Self::as_state_box(state)? };
-        fmu_state::serialize(&b.snapshot, M::info().guid, M::info().version)
+        let b = unsafe { self.as_state_box(state)? };
+        fmu_state::serialize(
+            &b.snapshot,
+            self.interface.identity(M::info()),
+            M::info().version,
+        )
     }
 
     fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<*mut c_void, String> {
+        let info = M::info();
         let snapshot: Snapshot<M> =
-            fmu_state::deserialize(bytes, M::info().guid, M::info().version)?;
+            fmu_state::deserialize(bytes, self.interface.identity(info), info.version).map_err(
+                |e| {
+                    let other = match self.interface {
+                        Interface::Fmi2 => Interface::Fmi3,
+                        Interface::Fmi3 => Interface::Fmi2,
+                    };
+                    let key = other.identity(info).as_bytes();
+                    let head = &bytes[..bytes.len().min(512)];
+                    if head.windows(key.len()).any(|w| w == key) {
+                        format!(
+                            "serialized state refused: it is an {} state of {}; an {} instance restores only {} states (serialize it with the FMU of the same FMI version)",
+                            other.name(),
+                            info.model_name,
+                            self.interface.name(),
+                            self.interface.name()
+                        )
+                    } else {
+                        e
+                    }
+                },
+            )?;
         self.validate_snapshot(&snapshot)
             .map_err(|e| format!("serialized state refused: {e}"))?;
         let b = Box::new(StateBox {
-            header: Self::header(),
+            header: self.header(),
             snapshot,
         });
         Ok(Box::into_raw(b) as *mut c_void)

@@ -3,9 +3,9 @@
 //! reach the model for its next step; a value the model refuses is undone; out-of-range
 //! values and fixed parameters are refused; the FMU state carries tuned values.
 
-use super::instance::{Component, Instance};
+use super::instance::{Component, Instance, Interface};
 use super::logger::{self, Logger};
-use super::types::Status;
+use super::status::Status;
 use crate::model::{Log, Model};
 use crate::variables::{Causality, ModelInfo, Start, Values, VarType, Variability, VariableInfo};
 use serde::{Deserialize, Serialize};
@@ -86,6 +86,7 @@ static BY_VALUE_REFERENCE: [u32; 5] = [0, 1, 2, 3, 4];
 static INFO: ModelInfo = ModelInfo {
     model_name: "Probe",
     guid: "{tunable-probe}",
+    instantiation_token: "{tunable-probe-3}",
     version: "1",
     variables: &VARIABLES,
     by_value_reference: &BY_VALUE_REFERENCE,
@@ -151,6 +152,7 @@ fn running() -> Instance<Probe> {
     let mut i = Instance::<Probe>::new(
         Logger::new(None, std::ptr::null_mut(), "probe", false),
         Err("no resources".into()),
+        Interface::Fmi2,
     );
     i.setup_experiment(None, 0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();

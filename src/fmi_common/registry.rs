@@ -1,7 +1,8 @@
-//! How fmi2Instantiate makes an instance of the model it found by GUID
-//! ([`crate::models::find`]): the FMI 2.0 layer's job for a model type.
+//! How fmi2Instantiate and fmi3InstantiateCoSimulation make an instance of the model they
+//! found by GUID or instantiation token ([`crate::models::find`]): the C layers' job for a
+//! model type.
 
-use super::instance::{Component, Instance};
+use super::instance::{Component, Instance, Interface};
 use super::logger::Logger;
 use crate::model::{Model, ModelVisitor};
 use std::path::PathBuf;
@@ -11,12 +12,17 @@ use std::path::PathBuf;
 pub struct Create {
     pub logger: Logger,
     pub resources: Result<PathBuf, String>,
+    pub interface: Interface,
 }
 
 impl ModelVisitor for Create {
     type Output = Box<dyn Component>;
 
     fn visit<M: Model>(self) -> Box<dyn Component> {
-        Box::new(Instance::<M>::new(self.logger, self.resources))
+        Box::new(Instance::<M>::new(
+            self.logger,
+            self.resources,
+            self.interface,
+        ))
     }
 }

@@ -1,0 +1,370 @@
+//! The FMI 3.0 model description, generated from the FMI 2.0 source
+//! `modelDescription/<Model>.xml` (the single source of truth; there is no second XML).
+//!
+//! The mapping, element by element:
+//! - `<fmiModelDescription fmiVersion="2.0" guid>` → `fmiVersion="3.0"` and an
+//!   `instantiationToken` derived from the source like the GUID (`fmi_interface::guid`);
+//!   `numberOfEventIndicators` (Model Exchange only) is dropped.
+//! - `<CoSimulation>`: the FMI 2.0 flags under their FMI 3.0 names (`canGetAndSetFMUstate` →
+//!   `canGetAndSetFMUState`, ...), plus what the FMI 3.0 layer offers: intermediate update,
+//!   early return (for models with internal steps) and no event mode.
+//! - `<ScalarVariable><Real|Integer|Boolean/>` → one `<Float64|Int32|Boolean>` element with
+//!   the attributes of both; outputs get `intermediateUpdate="true"` (readable inside the
+//!   intermediateUpdate callback). Value references stay as they are (FMI 3.0 needs them
+//!   unique across all variables: the library's build.rs checks that on the source).
+//! - FMI 3.0 needs exactly one independent variable: `time`, value reference
+//!   [`TIME_VALUE_REFERENCE`] (unused by every source; checked here).
+//! - `<ModelStructure>`: `<Outputs><Unknown index>` → `<Output valueReference>`,
+//!   `<InitialUnknowns><Unknown>` → `<InitialUnknown>`; indices become value references.
+//! - Units, log categories and the default experiment are copied.
+
+use std::collections::BTreeMap;
+
+use quick_xml::escape::escape;
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::Reader;
+
+use crate::util::Result;
+
+/// The value reference of FMI 3.0's independent variable `time` (fmi3GetFloat64 answers it
+/// with the instance's time).
+pub const TIME_VALUE_REFERENCE: u32 = 0;
+
+type Attrs = Vec<(String, String)>;
+
+fn attrs_of(e: &BytesStart) -> Result<Attrs> {
+    let mut out = Vec::new();
+    for a in e.attributes() {
+        let a = a.map_err(|err| format!("attribute error: {err}"))?;
+        let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
+        let value = a
+            .unescape_value()
+            .map_err(|err| format!("attribute {key}: {err}"))?
+            .into_owned();
+        out.push((key, value));
+    }
+    Ok(out)
+}
+
+fn get<'a>(attrs: &'a Attrs, key: &str) -> Option<&'a str> {
+    attrs
+        .iter()
+        .find(|(k, _)| k == key)
+        .map(|(_, v)| v.as_str())
+}
+
+fn element(out: &mut String, indent: usize, name: &str, attrs: &Attrs, empty: bool) {
+    out.push_str(&" ".repeat(indent));
+    out.push('<');
+    out.push_str(name);
+    for (k, v) in attrs {
+        out.push_str(&format!(" {k}=\"{}\"", escape(v.as_str())));
+    }
+    out.push_str(if empty { "/>\n" } else { ">\n" });
+}
+
+fn end(out: &mut String, indent: usize, name: &str) {
+    out.push_str(&format!("{}</{name}>\n", " ".repeat(indent)));
+}
+
+/// The FMI 3.0 `<CoSimulation>` attributes from the FMI 2.0 ones.
+fn co_simulation(source: &Attrs, has_internal_steps: bool) -> Attrs {
+    let mut out = Attrs::new();
+    let mut copy = |from: &str, to: &str| {
+        if let Some(v) = get(source, from) {
+            out.push((to.to_string(), v.to_string()));
+        }
+    };
+    copy("modelIdentifier", "modelIdentifier");
+    copy("needsExecutionTool", "needsExecutionTool");
+    copy(
+        "canBeInstantiatedOnlyOncePerProcess",
+        "canBeInstantiatedOnlyOncePerProcess",
+    );
+    copy("canGetAndSetFMUstate", "canGetAndSetFMUState");
+    copy("canSerializeFMUstate", "canSerializeFMUState");
+    copy(
+        "providesDirectionalDerivative",
+        "providesDirectionalDerivatives",
+    );
+    copy(
+        "canHandleVariableCommunicationStepSize",
+        "canHandleVariableCommunicationStepSize",
+    );
+    copy("maxOutputDerivativeOrder", "maxOutputDerivativeOrder");
+    let flag = |b: bool| if b { "true" } else { "false" }.to_string();
+    out.push(("providesIntermediateUpdate".into(), flag(true)));
+    out.push((
+        "mightReturnEarlyFromDoStep".into(),
+        flag(has_internal_steps),
+    ));
+    out.push((
+        "canReturnEarlyAfterIntermediateUpdate".into(),
+        flag(has_internal_steps),
+    ));
+    out.push(("hasEventMode".into(), flag(false)));
+    out
+}
+
+/// FMI 2.0 type element → FMI 3.0 variable element.
+fn variable_element(kind: &str) -> Result<&'static str> {
+    Ok(match kind {
+        "Real" => "Float64",
+        "Integer" => "Int32",
+        "Boolean" => "Boolean",
+        other => return Err(format!("no FMI 3.0 mapping for a <{other}> variable")),
+    })
+}
+
+/// Attributes of `<ScalarVariable>` that FMI 3.0 variables keep.
+const SCALAR_ATTRIBUTES: [&str; 6] = [
+    "name",
+    "valueReference",
+    "description",
+    "causality",
+    "variability",
+    "initial",
+];
+/// Attributes of `<Real>`/`<Integer>`/`<Boolean>` that FMI 3.0 variables keep.
+const TYPE_ATTRIBUTES: [&str; 10] = [
+    "declaredType",
+    "quantity",
+    "unit",
+    "displayUnit",
+    "relativeQuantity",
+    "min",
+    "max",
+    "nominal",
+    "unbounded",
+    "start",
+];
+
+/// Generates the FMI 3.0 model description from the FMI 2.0 source (without GUID).
+pub fn model_description(source: &str) -> Result<String> {
+    let token = fmi_interface::guid::instantiation_token(source)?;
+    let has_internal_steps = source.contains("name=\"maxInternalStep\"");
+    let mut reader = Reader::from_str(source);
+    reader.config_mut().trim_text(true);
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let mut stack: Vec<String> = Vec::new();
+    // Value reference of each ScalarVariable by its 1-based index (for ModelStructure).
+    let mut vr_by_index: BTreeMap<usize, String> = BTreeMap::new();
+    let mut scalar: Option<Attrs> = None;
+    let mut structure_section = String::new();
+    loop {
+        let event = reader
+            .read_event()
+            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
+        let (e, empty) = match &event {
+            Event::Start(e) => (e.clone(), false),
+            Event::Empty(e) => (e.clone(), true),
+            Event::End(e) => {
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                stack.pop();
+                let depth = stack.len();
+                match name.as_str() {
+                    "ScalarVariable" => {
+                        if scalar.take().is_some() {
+                            return Err("a <ScalarVariable> without a type element".into());
+                        }
+                    }
+                    "Real" | "Integer" | "Boolean" | "Outputs" | "InitialUnknowns"
+                    | "Derivatives" => {}
+                    "Unit"
+                    | "UnitDefinitions"
+                    | "LogCategories"
+                    | "ModelVariables"
+                    | "ModelStructure"
+                    | "fmiModelDescription"
+                    | "CoSimulation"
+                    | "DefaultExperiment" => end(&mut out, 2 * depth, &name),
+                    other => return Err(format!("no FMI 3.0 mapping for </{other}>")),
+                }
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+        let a = attrs_of(&e)?;
+        let depth = stack.len();
+        match name.as_str() {
+            "fmiModelDescription" => {
+                let mut root = Attrs::new();
+                for (k, v) in &a {
+                    match k.as_str() {
+                        "fmiVersion" => root.push((k.clone(), "3.0".into())),
+                        "guid" => return Err("the source has a guid; it must not".into()),
+                        "numberOfEventIndicators" => {}
+                        _ => root.push((k.clone(), v.clone())),
+                    }
+                    if k == "modelName" {
+                        root.push(("instantiationToken".into(), token.clone()));
+                    }
+                }
+                element(&mut out, 0, &name, &root, empty);
+            }
+            "CoSimulation" => {
+                element(
+                    &mut out,
+                    2,
+                    &name,
+                    &co_simulation(&a, has_internal_steps),
+                    empty,
+                );
+            }
+            "ModelExchange" => return Err("Model Exchange has no FMI 3.0 mapping here".into()),
+            "UnitDefinitions" | "Unit" | "BaseUnit" | "DisplayUnit" | "LogCategories"
+            | "Category" | "DefaultExperiment" => {
+                element(&mut out, 2 * depth, &name, &a, empty);
+            }
+            "ModelVariables" => {
+                element(&mut out, 2, &name, &a, empty);
+                let time = vec![
+                    ("name".to_string(), "time".to_string()),
+                    (
+                        "valueReference".to_string(),
+                        TIME_VALUE_REFERENCE.to_string(),
+                    ),
+                    ("causality".to_string(), "independent".to_string()),
+                    ("variability".to_string(), "continuous".to_string()),
+                    (
+                        "description".to_string(),
+                        "Simulation time (FMI 3.0's independent variable)".to_string(),
+                    ),
+                    ("unit".to_string(), "s".to_string()),
+                ];
+                element(&mut out, 4, "Float64", &time, true);
+            }
+            "ScalarVariable" => {
+                let vr = get(&a, "valueReference").unwrap_or("");
+                if vr == TIME_VALUE_REFERENCE.to_string() {
+                    return Err(format!(
+                        "variable {} uses value reference {TIME_VALUE_REFERENCE}, which the FMI 3.0 FMU gives to time",
+                        get(&a, "name").unwrap_or("?")
+                    ));
+                }
+                vr_by_index.insert(vr_by_index.len() + 1, vr.to_string());
+                scalar = Some(a);
+            }
+            "Real" | "Integer" | "Boolean"
+                if stack.last().is_some_and(|s| s == "ScalarVariable") =>
+            {
+                let s = scalar
+                    .take()
+                    .ok_or("a type element outside a <ScalarVariable>")?;
+                let mut merged = Attrs::new();
+                for key in SCALAR_ATTRIBUTES {
+                    if let Some(v) = get(&s, key) {
+                        merged.push((key.into(), v.into()));
+                    }
+                }
+                for key in TYPE_ATTRIBUTES {
+                    if let Some(v) = get(&a, key) {
+                        merged.push((key.into(), v.into()));
+                    }
+                }
+                if get(&s, "causality") == Some("output") {
+                    merged.push(("intermediateUpdate".into(), "true".into()));
+                }
+                element(&mut out, 4, variable_element(&name)?, &merged, true);
+            }
+            "ModelStructure" => element(&mut out, 2, &name, &a, empty),
+            "Outputs" => structure_section = "Output".into(),
+            "InitialUnknowns" => structure_section = "InitialUnknown".into(),
+            "Derivatives" => return Err("continuous-state derivatives are not mapped".into()),
+            "Unknown" => {
+                let to_vr = |index: &str| -> Result<String> {
+                    let i: usize = index
+                        .parse()
+                        .map_err(|_| format!("Unknown index \"{index}\" is not a number"))?;
+                    vr_by_index
+                        .get(&i)
+                        .cloned()
+                        .ok_or_else(|| format!("Unknown index {i} names no variable"))
+                };
+                let mut unknown = vec![(
+                    "valueReference".to_string(),
+                    to_vr(get(&a, "index").unwrap_or(""))?,
+                )];
+                if let Some(deps) = get(&a, "dependencies") {
+                    let vrs: Result<Vec<String>> = deps.split_whitespace().map(to_vr).collect();
+                    unknown.push(("dependencies".into(), vrs?.join(" ")));
+                }
+                if let Some(kinds) = get(&a, "dependenciesKind") {
+                    unknown.push(("dependenciesKind".into(), kinds.into()));
+                }
+                element(&mut out, 4, &structure_section, &unknown, true);
+            }
+            "VendorAnnotations" | "Tool" | "TypeDefinitions" | "SimpleType" => {
+                return Err(format!("<{name}> has no FMI 3.0 mapping yet"))
+            }
+            other => return Err(format!("no FMI 3.0 mapping for <{other}>")),
+        }
+        if !empty {
+            stack.push(name);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn source(name: &str) -> String {
+        std::fs::read_to_string(
+            crate::util::project_root()
+                .join("modelDescription")
+                .join(format!("{name}.xml")),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn every_variable_keeps_its_value_reference_type_and_start() {
+        let src = source("Clutch");
+        let (md2, _) = crate::model::ModelDescription::parse_source(&src).unwrap();
+        let xml = model_description(&src).unwrap();
+        for v in &md2.variables {
+            let kind = variable_element(&v.kind).unwrap();
+            let needle = format!(
+                "<{kind} name=\"{}\" valueReference=\"{}\"",
+                v.name(),
+                v.value_reference()
+            );
+            assert!(xml.contains(&needle), "{needle}");
+        }
+        assert!(xml.contains("fmiVersion=\"3.0\""));
+        assert!(xml.contains(&format!(
+            "instantiationToken=\"{}\"",
+            fmi_interface::guid::instantiation_token(&src).unwrap()
+        )));
+        assert!(xml.contains("causality=\"independent\""));
+        assert!(xml.contains("mightReturnEarlyFromDoStep=\"true\""));
+        assert!(xml.contains("hasEventMode=\"false\""));
+    }
+
+    #[test]
+    fn the_token_is_not_the_guid() {
+        let src = source("Gearbox");
+        let (guid, _) = fmi_interface::guid::stamp(&src).unwrap();
+        assert_ne!(
+            guid,
+            fmi_interface::guid::instantiation_token(&src).unwrap()
+        );
+    }
+
+    #[test]
+    fn every_model_maps() {
+        for m in [
+            "Clutch",
+            "Gearbox",
+            "HybridVehicle",
+            "HybridController",
+            "DriveCycle",
+        ] {
+            model_description(&source(m)).unwrap_or_else(|e| panic!("{m}: {e}"));
+        }
+    }
+}
