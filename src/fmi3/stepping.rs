@@ -15,7 +15,7 @@
 use super::types::*;
 use crate::fmi_common::guard::{self, ComponentBox};
 use crate::fmi_common::instance::StepPlan;
-use crate::fmi_common::state_machine::Call;
+use crate::fmi_common::state_machine::{Call, FmiState};
 use crate::number_text::Num;
 
 /// The FMI 3.0 flavour of the shared guard.
@@ -157,6 +157,15 @@ unsafe fn run_plan(c: fmi3Instance, plan: &StepPlan) -> StepOutcome {
             // SAFETY: forwarded; leaves Intermediate Update Mode.
             if let Some(b) = unsafe { guard::component::<Fmi3>(c, NAME) } {
                 b.extra.in_intermediate_update = false;
+                if b.inner.state() != FmiState::StepComplete {
+                    // A call in the callback failed: the step ends with the instance's error.
+                    b.inner.logger().error(&format!(
+                        "{NAME}: stopped at t = {} s: a call in the intermediateUpdate callback failed",
+                        Num(t)
+                    ));
+                    // SAFETY: forwarded.
+                    return unsafe { outcome(c, Status::Error.c(), false, t) };
+                }
                 if early_requested != FMI3_FALSE && early_return_allowed {
                     let when = if early_time.is_finite() {
                         early_time
