@@ -294,10 +294,10 @@ macro_rules! refuse {
         /// # Safety
         /// FMI 3.0 arguments.
         #[no_mangle]
-        pub unsafe extern "C" fn $name(c: fmi3Instance, $($arg: $t),*) -> fmi3Status {
+        pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $t),*) -> fmi3Status {
             $(let _ = $arg;)*
-            // SAFETY: c as the standard describes.
-            unsafe { not_offered(c, stringify!($name), $why) }
+            // SAFETY: the instance as the standard describes.
+            unsafe { not_offered(instance, stringify!($name), $why) }
         }
     };
 }
@@ -318,7 +318,7 @@ refuse!(
     fmi3UpdateDiscreteStates(
         _a: *mut fmi3Boolean,
         _b: *mut fmi3Boolean,
-        _c: *mut fmi3Boolean,
+        _c_flag: *mut fmi3Boolean,
         _d: *mut fmi3Boolean,
         _e: *mut fmi3Boolean,
         _f: *mut fmi3Float64
@@ -527,7 +527,7 @@ refuse!(
     fmi3GetIntervalFraction(
         _vr: *const fmi3ValueReference,
         _n: usize,
-        _c: *mut fmi3UInt64,
+        _counter: *mut fmi3UInt64,
         _r: *mut fmi3UInt64,
         _q: *mut fmi3IntervalQualifier
     ),
@@ -541,7 +541,7 @@ refuse!(
     fmi3GetShiftFraction(
         _vr: *const fmi3ValueReference,
         _n: usize,
-        _c: *mut fmi3UInt64,
+        _counter: *mut fmi3UInt64,
         _r: *mut fmi3UInt64
     ),
     NO_CLOCKS
@@ -554,7 +554,7 @@ refuse!(
     fmi3SetIntervalFraction(
         _vr: *const fmi3ValueReference,
         _n: usize,
-        _c: *const fmi3UInt64,
+        _counter: *const fmi3UInt64,
         _r: *const fmi3UInt64
     ),
     NO_CLOCKS
@@ -567,7 +567,7 @@ refuse!(
     fmi3SetShiftFraction(
         _vr: *const fmi3ValueReference,
         _n: usize,
-        _c: *const fmi3UInt64,
+        _counter: *const fmi3UInt64,
         _r: *const fmi3UInt64
     ),
     NO_CLOCKS
@@ -850,3 +850,22 @@ refuse!(
     fmi3ActivateModelPartition(_clock: fmi3ValueReference, _time: fmi3Float64),
     NO_SCHEDULED_EXECUTION
 );
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn time_has_the_value_reference_the_model_descriptions_give_it() {
+        assert_eq!(
+            super::TIME_VALUE_REFERENCE,
+            fmi_interface::FMI3_TIME_VALUE_REFERENCE
+        );
+    }
+
+    #[test]
+    fn no_model_uses_the_value_reference_of_time() {
+        for info in crate::models::infos() {
+            assert!(info.variable(super::TIME_VALUE_REFERENCE).is_none());
+            assert_ne!(info.guid, info.instantiation_token);
+        }
+    }
+}

@@ -14,4 +14,6 @@ pub mod state_machine;
 pub mod status;
 
 #[cfg(test)]
+mod tests;
+#[cfg(test)]
 mod tunable_tests;

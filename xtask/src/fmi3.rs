@@ -28,7 +28,7 @@ use crate::util::Result;
 
 /// The value reference of FMI 3.0's independent variable `time` (fmi3GetFloat64 answers it
 /// with the instance's time).
-pub const TIME_VALUE_REFERENCE: u32 = 0;
+pub const TIME_VALUE_REFERENCE: u32 = fmi_interface::FMI3_TIME_VALUE_REFERENCE;
 
 type Attrs = Vec<(String, String)>;
 

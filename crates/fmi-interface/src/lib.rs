@@ -4,3 +4,8 @@
 
 pub mod functions;
 pub mod guid;
+
+/// The value reference of FMI 3.0's independent variable `time` in every FMI 3.0 model
+/// description (xtask writes it; the library's fmi3GetFloat64 answers it with the time). No
+/// source description may use it.
+pub const FMI3_TIME_VALUE_REFERENCE: u32 = 0;
