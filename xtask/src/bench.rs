@@ -15,6 +15,8 @@ pub enum Which {
 
 const INPROCESS: &str = "examples/bench_inprocess.rs";
 const FMPY: &str = "tests/python/bench_fmpy.py";
+/// FMI 2.0 against FMI 3.0, per step, in one run.
+const FMPY_FMI3: &str = "tests/python/bench_fmi3.py";
 
 pub fn bench(which: Which) -> Result<()> {
     let root = util::project_root();
@@ -28,6 +30,9 @@ pub fn bench(which: Which) -> Result<()> {
     }
     if want_fmpy && !root.join(FMPY).is_file() {
         missing.push(FMPY);
+    }
+    if want_fmpy && !root.join(FMPY_FMI3).is_file() {
+        missing.push(FMPY_FMI3);
     }
     if !missing.is_empty() {
         return Err(format!(
@@ -59,7 +64,13 @@ pub fn bench(which: Which) -> Result<()> {
     }
     if let Some(python) = python {
         util::header(&format!("fmpy benchmark ({FMPY})"));
-        util::run(Command::new(python).current_dir(&root).arg(FMPY))?;
+        util::run(Command::new(&python).current_dir(&root).arg(FMPY))?;
+        util::header(&format!("FMI 2.0 / FMI 3.0 benchmark ({FMPY_FMI3})"));
+        util::run(
+            Command::new(&python)
+                .current_dir(root.join("tests/python"))
+                .arg(root.join(FMPY_FMI3)),
+        )?;
     }
     Ok(())
 }
