@@ -231,7 +231,7 @@ fn universal_binary(rust_targets: &[&str]) -> Result<(String, Vec<u8>)> {
 
 /// Removes target/fmu/*.fmu files of models that no longer exist, so tests cannot pick
 /// up an old archive.
-fn remove_stale(out_dir: &Path, models: &[ModelFile]) -> Result<()> {
+pub fn remove_stale(out_dir: &Path, models: &[ModelFile]) -> Result<()> {
     let entries =
         std::fs::read_dir(out_dir).map_err(|e| format!("cannot list {}: {e}", rel(out_dir)))?;
     for entry in entries.flatten() {

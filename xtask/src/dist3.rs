@@ -94,6 +94,7 @@ pub fn write_all(
 ) -> Result<Vec<PathBuf>> {
     let binaries = binaries(built)?;
     util::create_dir_all(out_dir)?;
+    crate::dist::remove_stale(out_dir, models)?;
     let mut written = Vec::new();
     for m in models {
         let source = util::read_to_string(&m.path)?;
