@@ -329,7 +329,7 @@ refuse!(fmi3EnterConfigurationMode(), NO_STRUCTURAL);
 refuse!(fmi3ExitConfigurationMode(), NO_STRUCTURAL);
 
 macro_rules! getter {
-    ($name:ident, $t:ty, $method:ident, $convert:expr) => {
+    ($name:ident, $t:ty, $convert:expr) => {
         /// # Safety
         /// FMI 3.0 arguments: `vr` holds `nvr` elements, `value` `n_values`.
         #[no_mangle]
@@ -360,7 +360,6 @@ pub const TIME_VALUE_REFERENCE: fmi3ValueReference = 0;
 getter!(
     fmi3GetFloat64,
     fmi3Float64,
-    get_real,
     |comp: &mut dyn Component, vr: &[u32], out: &mut [f64]| {
         if !vr.contains(&TIME_VALUE_REFERENCE) {
             return comp.get_real(vr, out);
@@ -378,13 +377,11 @@ getter!(
 getter!(
     fmi3GetInt32,
     fmi3Int32,
-    get_integer,
     |comp: &mut dyn Component, vr: &[u32], out: &mut [i32]| comp.get_integer(vr, out)
 );
 getter!(
     fmi3GetBoolean,
     fmi3Boolean,
-    get_boolean,
     |comp: &mut dyn Component, vr: &[u32], out: &mut [u8]| {
         let mut ints = vec![0i32; vr.len()];
         let status = comp.get_boolean(vr, &mut ints)?;
@@ -443,9 +440,9 @@ setter!(
 /// as a variable of another type).
 macro_rules! no_such_type {
     ($get:ident, $set:ident, $t:ty, $type_name:expr) => {
-        getter!($get, $t, none, |comp: &mut dyn Component,
-                                 vr: &[u32],
-                                 _out: &mut [$t]| {
+        getter!($get, $t, |comp: &mut dyn Component,
+                           vr: &[u32],
+                           _out: &mut [$t]| {
             comp.check_no_variables_of(vr, $type_name)
         });
         setter!($set, $t, |comp: &mut dyn Component,

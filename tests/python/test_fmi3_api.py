@@ -283,3 +283,35 @@ def test_time_is_the_independent_variable():
     inst.step(0.25)
     assert inst.fmu.getFloat64([0])[0] == 2.25
     inst.free()
+
+
+def early_returns(inst: Instance, h: float, until: float, flag: str, inputs=lambda t: {}) -> list[tuple[float, bool]]:
+    """(lastSuccessfulTime, value of `flag`) of every early return up to `until`."""
+    out = []
+    while inst.t < until:
+        inst.set(**inputs(inst.t))
+        _, _, early, last = inst.step(h)
+        if early:
+            out.append((last, bool(inst.get(flag))))
+    return out
+
+
+def test_early_return_at_shift_start_and_end():
+    """A gearbox upshift: the step returns early when the shift starts and when it ends."""
+    inst = Instance("Gearbox", 3, early_return=True)
+    inst.initialize(values={"inputSpeed": 150.0, "outputSpeed": 150.0 / 4.7, "gearDemand": 1})
+    returns = early_returns(inst, 0.1, 2.0, "shiftActive",
+                            lambda t: {"gearDemand": 2 if t >= 0.5 else 1})
+    inst.free()
+    active = [a for _, a in returns]
+    assert True in active and False in active[active.index(True):], returns
+    assert all(abs(t * 1000 - round(t * 1000)) < 1e-6 for t, _ in returns)
+
+
+def test_early_return_when_the_engine_fires():
+    inst = Instance("HybridVehicle", 3, early_return=True)
+    inst.initialize()
+    returns = early_returns(inst, 0.5, 5.0, "iceRunning",
+                            lambda t: {"iceOn": True, "mgTorqueRequest": 50.0, "k0SolenoidCurrent": 1.0})
+    inst.free()
+    assert any(running for _, running in returns), returns

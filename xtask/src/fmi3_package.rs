@@ -270,6 +270,6 @@ mod tests {
         let decoder = png::Decoder::new(std::io::Cursor::new(png_bytes));
         let reader = decoder.read_info().unwrap();
         assert_eq!(reader.info().width as usize, ICON_SIZE);
-        assert!(ICON_SIZE >= 100);
+        const { assert!(ICON_SIZE >= 100) };
     }
 }
