@@ -234,6 +234,17 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 /// `c` must be null or an instance from fmi3InstantiateCoSimulation; it is invalid afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
+    // SAFETY: checked by `guard::component` (null and magic).
+    if let Some(b) = unsafe { guard::component::<Fmi3>(c, "fmi3FreeInstance") } {
+        if b.extra.in_intermediate_update {
+            // fmi3DoStep is still running on this instance: freeing it now would pull the
+            // instance from under it.
+            b.inner.logger().error(
+                "fmi3FreeInstance: not allowed inside the intermediateUpdate callback; the instance is kept",
+            );
+            return;
+        }
+    }
     // SAFETY: checked by `guard::free` (null and magic).
     unsafe { guard::free::<Fmi3>(c, "fmi3FreeInstance") }
 }

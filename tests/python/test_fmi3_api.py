@@ -315,3 +315,34 @@ def test_early_return_when_the_engine_fires():
                             lambda t: {"iceOn": True, "mgTorqueRequest": 50.0, "k0SolenoidCurrent": 1.0})
     inst.free()
     assert any(running for _, running in returns), returns
+
+
+def test_only_getters_inside_the_intermediate_update_callback():
+    """Setting or freeing the instance from inside the callback is refused with a message;
+    a set fails the step (fmi3Error), a free leaves the instance alive."""
+    holder: dict = {}
+    statuses: list[int] = []
+
+    def callback(env, t, *rest):
+        inst = holder["inst"]
+        if holder["what"] == "free":
+            inst.fmu.dll.fmi3FreeInstance(inst.fmu.component)
+        else:
+            vr = (c_uint * 1)(inst.vr("inputTorque"))
+            statuses.append(inst.fmu.dll.fmi3SetFloat64(
+                inst.fmu.component, vr, c_size_t(1), (c_double * 1)(1.0), c_size_t(1)))
+
+    for what in ["free", "set"]:
+        holder["what"] = what
+        inst = Instance("Clutch", 3, intermediate_update=callback)
+        holder["inst"] = inst
+        inst.initialize()
+        if what == "free":
+            inst.step(0.01)  # the instance survives
+            assert "not allowed inside the intermediateUpdate callback" in messages(inst)
+            inst.free()
+        else:
+            with pytest.raises(FMICallException):
+                inst.step(0.01)
+            assert statuses == [ERROR]
+            assert "only getters" in messages(inst)
