@@ -37,6 +37,14 @@ impl Interface {
         }
     }
 
+    /// The prefix of its C functions' names, for messages.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Interface::Fmi2 => "fmi2",
+            Interface::Fmi3 => "fmi3",
+        }
+    }
+
     /// The identity of model `info` under this API: the GUID (FMI 2.0) or the instantiation
     /// token (FMI 3.0), both derived from the same source description.
     pub fn identity(self, info: &ModelInfo) -> &'static str {
@@ -270,9 +278,10 @@ impl<M: Model> Instance<M> {
             Ok(())
         } else if v.causality == Causality::Parameter {
             Err(format!(
-                "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode \
+                "{} is a fixed parameter: it can only be set before {}ExitInitializationMode \
                  (only tunable parameters can be changed between steps)",
-                v.name
+                v.name,
+                self.interface.prefix()
             ))
         } else {
             Err(format!(
