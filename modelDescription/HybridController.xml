@@ -336,12 +336,12 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="tcu.kickdownLoad" valueReference="101" description="Kickdown: when the driver asks for at least this share of the available drive torque (unfiltered), the schedule shifts down at once, past the minimum time in gear, to the lowest gear (at most two down, by a one-element swap 6-4, 5-3, 4-2) whose input speed stays at or below tcu.kickdownSpeedMax; above 1 switches kickdown off (tunable: a new value takes effect at the next step)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="tcu.kickdownLoad" valueReference="101" description="Kickdown: when the driver asks for at least this share of the available drive torque (unfiltered), the schedule shifts down at once, past the minimum time in gear, to the lowest gear (at most two down, by a one-element swap 6-4, 5-3, 4-2) whose input speed stays at or below tcu.kickdownSpeedFraction × tcu.upshiftSpeedHigh; above 1 switches kickdown off (tunable: a new value takes effect at the next step)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.5" max="2.0" start="0.95"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="tcu.kickdownSpeedMax" valueReference="102" description="Kickdown: highest gearbox input speed the kickdown gear may start at (3300 rpm); it must lie below tcu.upshiftSpeedHigh, so that the full-load upshift out of the kickdown gear comes only after the vehicle has gained speed (tunable: a new value takes effect at the next step)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" min="50.0" max="1000.0" start="345.6"/>
+    <ScalarVariable name="tcu.kickdownSpeedFraction" valueReference="102" description="Kickdown: highest gearbox input speed the kickdown gear may start at, as a share of tcu.upshiftSpeedHigh (0.943: 3300 of 3500 rpm); below 1, so that the full-load upshift out of the kickdown gear comes only after the vehicle has gained speed (tunable: a new value takes effect at the next step)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.5" max="0.99" start="0.943"/>
     </ScalarVariable>
   </ModelVariables>
 

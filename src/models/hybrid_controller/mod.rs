@@ -67,7 +67,7 @@ impl Params {
             load_hysteresis: r(vars::tcu::LOAD_HYSTERESIS),
             load_peak_decay_time: r(vars::tcu::LOAD_PEAK_DECAY_TIME),
             kickdown_load: r(vars::tcu::KICKDOWN_LOAD),
-            kickdown_speed_max: r(vars::tcu::KICKDOWN_SPEED_MAX),
+            kickdown_speed_fraction: r(vars::tcu::KICKDOWN_SPEED_FRACTION),
         };
         if tcu_params.downshift_low >= tcu_params.upshift_low
             || tcu_params.downshift_high >= tcu_params.upshift_high
@@ -75,13 +75,6 @@ impl Params {
             return Err(
                 "tcu: downshift speeds must lie below the upshift speeds (hysteresis)".into(),
             );
-        }
-        if tcu_params.kickdown_speed_max >= tcu_params.upshift_high {
-            return Err(format!(
-                "tcu.kickdownSpeedMax = {} rad/s must lie below tcu.upshiftSpeedHigh = {} rad/s \
-                 (else the kickdown gear would shift straight back up)",
-                tcu_params.kickdown_speed_max, tcu_params.upshift_high
-            ));
         }
         let hcu_params = HcuParams {
             z: 67.0 / 28.0,

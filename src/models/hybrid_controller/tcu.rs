@@ -18,8 +18,9 @@ pub struct TcuParams {
     pub load_peak_decay_time: f64,
     /// Unfiltered load at or above which the schedule kicks down (above 1: never).
     pub kickdown_load: f64,
-    /// Highest input speed the kickdown gear may start at [rad/s]; below `upshift_high`.
-    pub kickdown_speed_max: f64,
+    /// Highest input speed the kickdown gear may start at, as a share of `upshift_high`
+    /// (below 1: the kickdown gear never shifts straight back up).
+    pub kickdown_speed_fraction: f64,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -119,14 +120,14 @@ impl Tcu {
 impl Tcu {
     /// The kickdown target from `gear`: the lowest of the gears one and (from 4th up, where
     /// it swaps one element: 6-4, 5-3, 4-2) two below whose input speed stays at or below
-    /// `kickdown_speed_max`; `None` if no lower gear allows it.
+    /// `kickdown_speed_fraction × upshift_high`; `None` if no lower gear allows it.
     fn kickdown_gear(p: &TcuParams, gear: i32, wheel: f64, final_drive: f64) -> Option<i32> {
         if !(2..=6).contains(&gear) {
             return None;
         }
         let lowest = if gear >= 4 { gear - 2 } else { gear - 1 };
-        (lowest..gear)
-            .find(|&g| Self::input_speed(p, g, wheel, final_drive) <= p.kickdown_speed_max)
+        let limit = p.kickdown_speed_fraction * p.upshift_high;
+        (lowest..gear).find(|&g| Self::input_speed(p, g, wheel, final_drive) <= limit)
     }
 }
 
@@ -152,7 +153,7 @@ mod tests {
             load_hysteresis: 0.2,
             load_peak_decay_time: 5.0,
             kickdown_load: 0.95,
-            kickdown_speed_max: 345.6,
+            kickdown_speed_fraction: 0.943,
         }
     }
 
@@ -164,7 +165,7 @@ mod tests {
     #[test]
     fn kickdown_takes_the_lowest_gear_the_speed_allows() {
         // 80 km/h in 5th: input 3.5·0.867·61.7 = 187 rad/s. 4th gives 250, 3rd 319 (both
-        // at most 345.6): 5 → 3, a one-element swap, at once (no minimum time in gear).
+        // at most 0.943 · 366.5 = 345.6): 5 → 3, a one-element swap, at once (no minimum time in gear).
         let mut t = Tcu::new();
         t.force(5);
         let g = t.step(&p(), wheel(80.0), 3.5, 1.0, false, 0.01);
