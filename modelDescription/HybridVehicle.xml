@@ -126,6 +126,18 @@
     <Unit name="m/s1.75">
       <!-- m·s^-1.75, the unit of a vibration dose value: FMI base-unit exponents are integers, so it has no BaseUnit -->
     </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="J/K">
+      <BaseUnit kg="1" m="2" s="-2" K="-1"/>
+    </Unit>
+    <Unit name="W/K">
+      <BaseUnit kg="1" m="2" s="-3" K="-1"/>
+    </Unit>
+    <Unit name="W/(N.m)">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
 
   <LogCategories>
@@ -1571,6 +1583,114 @@
     <ScalarVariable name="shiftCount" valueReference="358" description="Number of completed shifts" causality="output" variability="discrete" initial="calculated">
       <Integer />
     </ScalarVariable>
+    <!-- 359 -->
+    <ScalarVariable name="engine.initialCoolantTemperature" valueReference="440" description="Engine coolant and oil temperature at the start (363.15 K = 90 C: fully warm, the friction of the fuel map; 296.15 K for a WLTP or FTP-75 cold start)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="220.0" max="420.0" start="363.15"/>
+    </ScalarVariable>
+    <!-- 360 -->
+    <ScalarVariable name="ambient.temperature" valueReference="441" description="Ambient air temperature the engine cools to (296.15 K = 23 C, the WLTP test cell)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="220.0" max="330.0" start="296.15"/>
+    </ScalarVariable>
+    <!-- 361 -->
+    <ScalarVariable name="engine.thermalCapacity" valueReference="442" description="Heat capacity of the lumped engine thermal mass: coolant (about 7 l), oil (about 5 l) and the metal that warms with them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J/K" min="1000.0" max="1000000.0" start="40000.0"/>
+    </ScalarVariable>
+    <!-- 362 -->
+    <ScalarVariable name="engine.heatFraction" valueReference="443" description="Share of the fuel power that heats coolant and oil (Heywood 1988, ch. 12: about a quarter to a third at part load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 363 -->
+    <ScalarVariable name="engine.ambientConductance" valueReference="444" description="Heat loss of the engine to ambient with the thermostat closed, per kelvin above ambient (cool-down time constant thermalCapacity/ambientConductance = 44 min)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/K" min="0.0" max="10000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- 364 -->
+    <ScalarVariable name="engine.radiatorConductance" valueReference="445" description="Radiator heat rejection per kelvin above ambient with the thermostat fully open" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/K" min="0.0" max="100000.0" start="800.0"/>
+    </ScalarVariable>
+    <!-- 365 -->
+    <ScalarVariable name="engine.thermostatTemperature" valueReference="446" description="Coolant temperature at which the thermostat starts to open (88 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="250.0" max="420.0" start="361.15"/>
+    </ScalarVariable>
+    <!-- 366 -->
+    <ScalarVariable name="engine.thermostatBand" valueReference="447" description="Temperature rise over which the thermostat opens fully" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0.0" max="50.0" start="12.0"/>
+    </ScalarVariable>
+    <!-- 367 -->
+    <ScalarVariable name="engine.frictionReferenceTemperature" valueReference="448" description="Oil temperature at which the engine friction is the warm friction of the fuel map (ice.frictionTorque, ice.viscousFriction, ice.fmep.*)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="250.0" max="420.0" start="363.15"/>
+    </ScalarVariable>
+    <!-- 368 -->
+    <ScalarVariable name="engine.frictionViscosityExponent" valueReference="449" description="Exponent n of the friction factor (oil viscosity / viscosity at the reference temperature)^n; 0 makes the friction independent of temperature (the warm engine throughout). 0.3: twice the warm friction at 23 C" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 369 -->
+    <ScalarVariable name="engine.oil.vogelB" valueReference="450" description="Vogel constant B of the engine oil viscosity, ln(nu) = ln(A) + B/(T - C) (SAE 5W-30: 62 cSt at 40 C, 10.5 cSt at 100 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="100.0" max="5000.0" start="1195.0"/>
+    </ScalarVariable>
+    <!-- 370 -->
+    <ScalarVariable name="engine.oil.vogelC" valueReference="451" description="Vogel constant C of the engine oil viscosity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0.0" max="250.0" start="140.0"/>
+    </ScalarVariable>
+    <!-- 371 -->
+    <ScalarVariable name="engine.coolantTemperature" valueReference="452" description="Lumped engine coolant and oil temperature" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- 372 -->
+    <ScalarVariable name="engine.frictionFactor" valueReference="453" description="Engine friction over its warm value, from the oil viscosity at engine.coolantTemperature (1 when warm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 373 -->
+    <ScalarVariable name="mg.inverter.linearLossCoefficient" valueReference="454" description="Inverter losses growing with the phase current (switching, device threshold voltage): P = k*|T| (1.44 kW at 240 N.m; 0 removes them)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(N.m)" min="0.0" max="1000.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- 374 -->
+    <ScalarVariable name="mg.inverter.quadraticLossCoefficient" valueReference="455" description="Inverter conduction losses in the devices' on-resistance: P = k*T^2 (0.58 kW at 240 N.m; 0 removes them)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(N.m)2" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 375 -->
+    <ScalarVariable name="energy.inverterLoss" valueReference="456" description="Inverter losses since the start (part of energy.mgLoss)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 376 -->
+    <ScalarVariable name="ice.oneWayClutch.torqueCapacity" valueReference="457" description="Torque a one-way clutch (freewheel) between the DMF secondary (ring of the input planetary set) and the housing holds against backward rotation; it overruns freely forwards. 0: no one-way clutch (the engine side may turn backwards)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="10000.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- 377 -->
+    <ScalarVariable name="drag.oilTemperature" valueReference="458" description="Transmission fluid temperature for the drag of the open wet clutches (K0 and the five shift elements)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="240.0" max="420.0" start="353.15"/>
+    </ScalarVariable>
+    <!-- 378 -->
+    <ScalarVariable name="drag.referenceTemperature" valueReference="459" description="Fluid temperature at which the drag coefficients (k0.dragCoefficient, gearbox.X.dragCoefficient) are given (80 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="240.0" max="420.0" start="353.15"/>
+    </ScalarVariable>
+    <!-- 379 -->
+    <ScalarVariable name="drag.oil.vogelB" valueReference="460" description="Vogel constant B of the transmission fluid viscosity, ln(nu) = ln(A) + B/(T - C) (ATF: 29.5 cSt at 40 C, 6.0 cSt at 100 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="100.0" max="5000.0" start="1072.0"/>
+    </ScalarVariable>
+    <!-- 380 -->
+    <ScalarVariable name="drag.oil.vogelC" valueReference="461" description="Vogel constant C of the transmission fluid viscosity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0.0" max="220.0" start="140.0"/>
+    </ScalarVariable>
+    <!-- 381 -->
+    <ScalarVariable name="drag.clearance" valueReference="462" description="Clearance per friction surface of an open wet clutch; the film drag is inverse to it (Newtonian shear)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-06" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+    <!-- 382 -->
+    <ScalarVariable name="drag.referenceClearance" valueReference="463" description="Clearance per friction surface at which the drag coefficients are given" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-06" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+    <!-- 383 -->
+    <ScalarVariable name="drag.criticalSlipSpeed" valueReference="464" description="Slip speed above which the oil film of an open wet clutch breaks up and its drag falls (1430 rpm; 1e6 keeps the drag linear in the slip, the former law)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1.0" max="1000000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 384 -->
+    <ScalarVariable name="drag.decayExponent" valueReference="465" description="Exponent m of the fall of the drag torque above the critical slip speed, T = T_peak (criticalSlipSpeed/slip)^m (1: constant drag power)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 385 -->
+    <ScalarVariable name="energy.clutchDrag" valueReference="466" description="Drag of the open wet clutches (K0 and the five shift elements) since the start (part of energy.gearLoss)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -1638,6 +1758,10 @@
       <Unknown index="356" dependencies=""/>
       <Unknown index="357" dependencies=""/>
       <Unknown index="358" dependencies=""/>
+      <Unknown index="371" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="289" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
@@ -1703,6 +1827,10 @@
       <Unknown index="356" dependencies=""/>
       <Unknown index="357" dependencies=""/>
       <Unknown index="358" dependencies=""/>
+      <Unknown index="371" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -81,9 +81,10 @@ impl IceParams {
         }
     }
 
-    /// Engine friction torque at ω > 0 (as the network applies it while turning forward).
-    pub fn friction(&self, omega: f64) -> f64 {
-        self.friction_torque + self.viscous_friction * omega.max(0.0)
+    /// Engine friction torque at ω > 0 (as the network applies it while turning forward),
+    /// warm friction times the factor `f` (≥ 1 while cold, see `engine_thermal`).
+    pub fn friction(&self, omega: f64, f: f64) -> f64 {
+        f * (self.friction_torque + self.viscous_friction * omega.max(0.0))
     }
 
     /// Torque of one pascal of mean effective pressure [N·m/Pa] (four-stroke: V_d/(4π)).
@@ -92,8 +93,8 @@ impl IceParams {
     }
 
     /// Friction plus pumping torque the combustion covers while firing at ω with net (brake)
-    /// torque `brake` ≥ 0 [N·m].
-    pub fn part_load_loss(&self, omega: f64, brake: f64) -> f64 {
+    /// torque `brake` ≥ 0 [N·m], the friction mep times the factor `f` (pumping unchanged).
+    pub fn part_load_loss(&self, omega: f64, brake: f64, f: f64) -> f64 {
         let k = self.mep_to_torque();
         let brake = brake.max(0.0);
         let c_m = self.stroke * omega.max(0.0) / std::f64::consts::PI;
@@ -106,36 +107,36 @@ impl IceParams {
         } else {
             1.0
         };
-        k * (fmep + self.pmep_no_load * throttle_closed) + self.fmep_load * brake
+        k * (f * fmep + self.pmep_no_load * throttle_closed) + f * self.fmep_load * brake
     }
 
     /// Gross indicated torque that produces the net torque `net` at ω while firing [N·m]:
     /// net + part-load losses for net ≥ 0; linear from zero at fuel cut (net = −drag) to the
     /// no-load value at net = 0.
-    pub fn gross_indicated_torque(&self, net: f64, omega: f64) -> f64 {
+    pub fn gross_indicated_torque(&self, net: f64, omega: f64, f: f64) -> f64 {
         if net >= 0.0 {
-            return net + self.part_load_loss(omega, net);
+            return net + self.part_load_loss(omega, net, f);
         }
-        let drag = self.friction(omega);
+        let drag = self.friction(omega, f);
         if drag <= 0.0 || net <= -drag {
             return 0.0;
         }
-        self.part_load_loss(omega, 0.0) * (net + drag) / drag
+        self.part_load_loss(omega, 0.0, f) * (net + drag) / drag
     }
 
-    /// Fuel mass flow [kg/s] firing at ω with net torque `net`.
-    pub fn fuel_mass_flow(&self, net: f64, omega: f64) -> f64 {
-        self.gross_indicated_torque(net, omega) * omega.max(0.0)
+    /// Fuel mass flow [kg/s] firing at ω with net torque `net` and friction factor `f`.
+    pub fn fuel_mass_flow(&self, net: f64, omega: f64, f: f64) -> f64 {
+        self.gross_indicated_torque(net, omega, f) * omega.max(0.0)
             / (self.indicated_efficiency * self.heating_value)
     }
 
-    /// Brake specific fuel consumption [kg/J] at ω and net torque `net` > 0.
+    /// Brake specific fuel consumption [kg/J] at ω and net torque `net` > 0, warm.
     pub fn bsfc(&self, net: f64, omega: f64) -> f64 {
-        self.fuel_mass_flow(net, omega) / (net * omega)
+        self.fuel_mass_flow(net, omega, 1.0) / (net * omega)
     }
 }
 
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Ice {
     pub running: bool,
     /// Net torque the combustion delivers beyond friction (first-order state) [N·m].
@@ -143,6 +144,22 @@ pub struct Ice {
     idle_integral: f64,
     pub starts: i32,
     decay: super::valve::Decay,
+    /// Friction over the warm friction of the fuel map (1 warm; set from the engine
+    /// temperature each step).
+    pub friction_factor: f64,
+}
+
+impl Default for Ice {
+    fn default() -> Self {
+        Ice {
+            running: false,
+            net_torque: 0.0,
+            idle_integral: 0.0,
+            starts: 0,
+            decay: Default::default(),
+            friction_factor: 1.0,
+        }
+    }
 }
 
 /// What happened in a step.
@@ -155,6 +172,14 @@ pub enum IceEvent {
 }
 
 impl Ice {
+    /// An engine at rest with friction `f` times the warm friction.
+    pub fn with_friction_factor(f: f64) -> Self {
+        Ice {
+            friction_factor: f,
+            ..Default::default()
+        }
+    }
+
     /// Advances by h at crank speed ω; returns what happened.
     pub fn step(&mut self, p: &IceParams, on: bool, request: f64, omega: f64, h: f64) -> IceEvent {
         let mut event = IceEvent::None;
@@ -176,7 +201,7 @@ impl Ice {
             return event;
         }
         let t_max = p.max_torque(omega);
-        let friction = p.friction(omega);
+        let friction = p.friction(omega, self.friction_factor);
         // Idle speed control: a PI controller on the speed error that may ask for anything
         // from fuel cut (−friction) to full load. It is in charge when the engine is unloaded
         // (no positive request), and it keeps a loaded engine from falling below idle.
@@ -214,7 +239,7 @@ impl Ice {
     /// (zero in fuel cut, when the net torque is −friction or less).
     pub fn indicated_torque(&self, p: &IceParams, omega: f64) -> f64 {
         if self.running {
-            (self.net_torque + p.friction(omega)).max(0.0)
+            (self.net_torque + p.friction(omega, self.friction_factor)).max(0.0)
         } else {
             0.0
         }
@@ -224,7 +249,7 @@ impl Ice {
     /// firing.
     pub fn gross_indicated_torque(&self, p: &IceParams, omega: f64) -> f64 {
         if self.running {
-            p.gross_indicated_torque(self.net_torque, omega)
+            p.gross_indicated_torque(self.net_torque, omega, self.friction_factor)
         } else {
             0.0
         }
@@ -278,7 +303,7 @@ mod tests {
         // BSFC = 134.777 / (100 · 0.37 · 43e6) · 3.6e9 = 304.96 g/kWh
         let p = params();
         let w = 2000.0 * RPM;
-        assert!((p.part_load_loss(w, 100.0) - 34.777).abs() < 1e-3);
+        assert!((p.part_load_loss(w, 100.0, 1.0) - 34.777).abs() < 1e-3);
         let bsfc = p.bsfc(100.0, w) * G_PER_KWH;
         assert!((bsfc - 304.96).abs() < 0.01, "{bsfc} g/kWh");
     }
@@ -289,7 +314,7 @@ mod tests {
         // losses at no load = 1.989437e-4 · (62 087.2 + 84 300) = 29.1228 N·m
         // fuel = 29.1228 · 83.8 / (0.37 · 43e6) = 1.53394e-4 kg/s = 0.7412 l/h at 745 kg/m³
         let p = params();
-        let fuel = p.fuel_mass_flow(0.0, 83.8);
+        let fuel = p.fuel_mass_flow(0.0, 83.8, 1.0);
         assert!((fuel - 1.53394e-4).abs() < 1e-9, "{fuel} kg/s");
         let litres_per_hour = fuel * 3600.0 / 745.0 * 1000.0;
         // Published warm idle of 2.5–3 l gasoline engines: about 0.8 l/h (0.77 l/h at 2.5 l
@@ -341,15 +366,15 @@ mod tests {
     fn fuel_is_continuous_down_to_fuel_cut() {
         let p = params();
         let w = 150.0;
-        let drag = p.friction(w);
-        assert_eq!(p.gross_indicated_torque(-drag, w), 0.0);
-        assert_eq!(p.gross_indicated_torque(-2.0 * drag, w), 0.0);
-        let at_zero = p.gross_indicated_torque(0.0, w);
-        assert!((p.gross_indicated_torque(-1e-9, w) - at_zero).abs() < 1e-6);
-        let half = p.gross_indicated_torque(-0.5 * drag, w);
+        let drag = p.friction(w, 1.0);
+        assert_eq!(p.gross_indicated_torque(-drag, w, 1.0), 0.0);
+        assert_eq!(p.gross_indicated_torque(-2.0 * drag, w, 1.0), 0.0);
+        let at_zero = p.gross_indicated_torque(0.0, w, 1.0);
+        assert!((p.gross_indicated_torque(-1e-9, w, 1.0) - at_zero).abs() < 1e-6);
+        let half = p.gross_indicated_torque(-0.5 * drag, w, 1.0);
         assert!((half - 0.5 * at_zero).abs() < 1e-12);
         // More torque always costs more fuel.
-        assert!(p.gross_indicated_torque(10.0, w) > at_zero);
+        assert!(p.gross_indicated_torque(10.0, w, 1.0) > at_zero);
     }
 
     #[test]
@@ -374,14 +399,14 @@ mod tests {
             e.step(&p, true, 0.0, 120.0, 1e-3);
         }
         assert!(
-            e.indicated_torque(&p, 120.0) < p.friction(120.0),
+            e.indicated_torque(&p, 120.0) < p.friction(120.0, 1.0),
             "it must not hold 120 rad/s"
         );
         for _ in 0..500 {
             e.step(&p, true, 0.0, 60.0, 1e-3);
         }
         assert!(
-            e.indicated_torque(&p, 60.0) > p.friction(60.0),
+            e.indicated_torque(&p, 60.0) > p.friction(60.0, 1.0),
             "below idle it must push"
         );
     }

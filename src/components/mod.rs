@@ -2,6 +2,8 @@
 
 pub mod battery;
 pub mod clutch_actuator;
+pub mod clutch_drag;
+pub mod engine_thermal;
 pub mod ice;
 pub mod iso2631;
 pub mod lepelletier;

@@ -1,7 +1,17 @@
-//! Motor-generator: torque limits over speed (constant torque up to the base speed, then
-//! constant power, none above the top speed) and losses, so that motoring draws more and
-//! generating returns less electrical power than the shaft power:
-//! P_el = T·ω + k_cu·T² + k_fe·ω² + k_fr·|ω|.
+//! Motor-generator with its inverter: torque limits over speed (constant torque up to the base
+//! speed, then constant power, none above the top speed) and losses, so that motoring draws
+//! more and generating returns less electrical power at the DC link than the shaft power:
+//!
+//! P_el = T·ω + k_cu·T² + k_fe·ω² + k_fr·|ω| + k_sw·|T| + k_c·T².
+//!
+//! Machine: copper loss in the winding resistance (phase current ∝ torque below the base
+//! speed), eddy-current iron loss ∝ ω², hysteresis and bearing losses ∝ |ω|. Inverter: the
+//! switching losses and the conduction losses across the devices' threshold voltage grow with
+//! the phase current (∝ |T|), the conduction losses in the devices' on-resistance with its
+//! square (∝ T²): the loss model of IGBT inverters in Graovac and Pürschel, "IGBT power
+//! losses calculation using the data-sheet parameters" (Infineon application note, 2009):
+//! P_cond = V_CE0·I + r_CE·I², P_sw ∝ I·V_dc·f_sw; machine and converter losses as in
+//! Guzzella and Sciarretta, "Vehicle Propulsion Systems" (3rd ed., 2013), ch. 4.
 
 use serde::{Deserialize, Serialize};
 
@@ -13,6 +23,10 @@ pub struct MgParams {
     pub copper_loss: f64,
     pub iron_loss: f64,
     pub friction_loss: f64,
+    /// Inverter losses per torque (switching, device threshold voltage): P = k_sw·|T|.
+    pub inverter_linear_loss: f64,
+    /// Inverter losses per squared torque (device on-resistance): P = k_c·T².
+    pub inverter_quadratic_loss: f64,
 }
 
 impl MgParams {
@@ -37,10 +51,58 @@ impl MgParams {
         }
     }
 
+    /// Machine and inverter losses at torque T and speed ω [W].
     pub fn loss(&self, torque: f64, omega: f64) -> f64 {
-        self.copper_loss * torque * torque
+        (self.copper_loss + self.inverter_quadratic_loss) * torque * torque
+            + self.inverter_linear_loss * torque.abs()
             + self.iron_loss * omega * omega
             + self.friction_loss * omega.abs()
+    }
+
+    /// The inverter's share of [`Self::loss`] [W].
+    pub fn inverter_loss(&self, torque: f64) -> f64 {
+        self.inverter_quadratic_loss * torque * torque + self.inverter_linear_loss * torque.abs()
+    }
+
+    /// The torques whose electrical power is at most `p`: an interval, P(T) being convex
+    /// (k·T² + a·|T| + ω·T + l0), or None. Each half (T ≥ 0, T ≤ 0) is a quadratic.
+    fn at_most(&self, omega: f64, p: f64) -> Option<(f64, f64)> {
+        let k = self.copper_loss + self.inverter_quadratic_loss;
+        let a = self.inverter_linear_loss;
+        let c = self.iron_loss * omega * omega + self.friction_loss * omega.abs() - p;
+        let mut out: Option<(f64, f64)> = None;
+        for (b, lo_bound, hi_bound) in [
+            (omega + a, 0.0, f64::INFINITY),
+            (omega - a, f64::NEG_INFINITY, 0.0),
+        ] {
+            if let Some((x1, x2)) = quadratic_at_most(k, b, c) {
+                let (x1, x2) = (x1.max(lo_bound), x2.min(hi_bound));
+                if x1 <= x2 {
+                    out = Some(match out {
+                        None => (x1, x2),
+                        Some((l, h)) => (l.min(x1), h.max(x2)),
+                    });
+                }
+            }
+        }
+        out
+    }
+
+    /// The torque of least electrical power at ω, within ±t_m.
+    fn least_power_torque(&self, omega: f64, t_m: f64) -> f64 {
+        let k = self.copper_loss + self.inverter_quadratic_loss;
+        let a = self.inverter_linear_loss;
+        if k <= 0.0 {
+            return 0.0;
+        }
+        let t = if omega < -a {
+            -(omega + a) / (2.0 * k)
+        } else if omega > a {
+            -(omega - a) / (2.0 * k)
+        } else {
+            0.0
+        };
+        t.clamp(-t_m, t_m)
     }
 
     pub fn electric_power(&self, torque: f64, omega: f64) -> f64 {
@@ -53,52 +115,51 @@ impl MgParams {
     pub fn torque_range(&self, omega: f64, discharge_limit: f64, charge_limit: f64) -> (f64, f64) {
         let t_m = self.torque_limit(omega);
         let (mut lo, mut hi) = (-t_m, t_m);
-        let k = self.copper_loss;
-        let l0 = self.iron_loss * omega * omega + self.friction_loss * omega.abs();
-        if k > 0.0 {
-            // P(T) = k·T² + ω·T + l0 is a convex parabola in T.
-            let roots = |p: f64| {
-                let disc = omega * omega - 4.0 * k * (l0 - p);
-                (disc >= 0.0).then(|| {
-                    let s = disc.sqrt();
-                    ((-omega - s) / (2.0 * k), (-omega + s) / (2.0 * k))
-                })
-            };
-            match roots(discharge_limit) {
-                Some((a1, a2)) => {
-                    lo = lo.max(a1);
-                    hi = hi.min(a2);
-                }
-                None => {
-                    // Not even the losses fit: only the least-power torque remains.
-                    let t = (-omega / (2.0 * k)).clamp(-t_m, t_m);
-                    return (t, t);
-                }
+        match self.at_most(omega, discharge_limit) {
+            Some((a1, a2)) => {
+                lo = lo.max(a1);
+                hi = hi.min(a2);
             }
-            if let Some((b1, b2)) = roots(-charge_limit) {
-                // Excluded: (b1, b2), where generating would exceed the charge limit.
-                if b2 <= 0.0 {
-                    lo = lo.max(b2);
-                } else if b1 >= 0.0 {
-                    hi = hi.min(b1);
-                } else {
-                    // Zero torque itself would charge too hard (cannot happen with losses ≥ 0).
-                    lo = lo.max(0.0);
-                    hi = hi.min(0.0);
-                }
+            None => {
+                // Not even the losses fit: only the least-power torque remains.
+                let t = self.least_power_torque(omega, t_m);
+                return (t, t);
             }
-        } else if omega != 0.0 {
-            let a = (discharge_limit - l0) / omega;
-            let b = (-charge_limit - l0) / omega;
-            let (tmin, tmax) = if omega > 0.0 { (b, a) } else { (a, b) };
-            lo = lo.max(tmin);
-            hi = hi.min(tmax);
+        }
+        if let Some((b1, b2)) = self.at_most(omega, -charge_limit) {
+            // Excluded: (b1, b2), where generating would exceed the charge limit.
+            if b2 <= 0.0 {
+                lo = lo.max(b2);
+            } else if b1 >= 0.0 {
+                hi = hi.min(b1);
+            } else {
+                // Zero torque itself would charge too hard (cannot happen with losses ≥ 0).
+                lo = lo.max(0.0);
+                hi = hi.min(0.0);
+            }
         }
         if lo > hi {
             let t = 0.0f64.clamp(lo.min(hi), hi.max(lo));
             return (t, t);
         }
         (lo, hi)
+    }
+}
+
+/// {x : k·x² + b·x + c ≤ 0} for k ≥ 0, as an interval (infinite ends for k = 0), or None.
+fn quadratic_at_most(k: f64, b: f64, c: f64) -> Option<(f64, f64)> {
+    if k > 0.0 {
+        let disc = b * b - 4.0 * k * c;
+        (disc >= 0.0).then(|| {
+            let s = disc.sqrt();
+            ((-b - s) / (2.0 * k), (-b + s) / (2.0 * k))
+        })
+    } else if b > 0.0 {
+        Some((f64::NEG_INFINITY, -c / b))
+    } else if b < 0.0 {
+        Some((-c / b, f64::INFINITY))
+    } else {
+        (c <= 0.0).then_some((f64::NEG_INFINITY, f64::INFINITY))
     }
 }
 
@@ -114,6 +175,8 @@ mod tests {
             copper_loss: 0.04,
             iron_loss: 0.0015,
             friction_loss: 0.1,
+            inverter_linear_loss: 0.0,
+            inverter_quadratic_loss: 0.0,
         }
     }
 
@@ -142,5 +205,54 @@ mod tests {
         assert!((m.electric_power(lo, 300.0) + 5000.0).abs() < 1e-6);
         let (lo, hi) = m.torque_range(300.0, 1e9, 1e9);
         assert_eq!((lo, hi), (-140.0, 140.0));
+    }
+
+    /// The HybridVehicle defaults with the inverter (modelDescription/HybridVehicle.xml).
+    fn with_inverter() -> MgParams {
+        MgParams {
+            inverter_linear_loss: 6.0,
+            inverter_quadratic_loss: 0.01,
+            ..p()
+        }
+    }
+
+    #[test]
+    fn map_point_by_hand() {
+        // 100 N·m at 300 rad/s (2865 rpm), shaft power 30 kW:
+        // copper 0.04·100² = 400 W, iron 0.0015·300² = 135 W, friction 0.1·300 = 30 W,
+        // inverter 6·100 + 0.01·100² = 600 + 100 = 700 W; total 1265 W.
+        // Motoring: η = 30 000 / 31 265 = 0.959539; generating: (30 000 − 1265)/30 000 = 0.957833.
+        let m = with_inverter();
+        assert!((m.loss(100.0, 300.0) - 1265.0).abs() < 1e-9);
+        assert!((m.inverter_loss(-100.0) - 700.0).abs() < 1e-9);
+        let motoring = 100.0 * 300.0 / m.electric_power(100.0, 300.0);
+        assert!((motoring - 0.959539).abs() < 1e-6, "{motoring}");
+        let generating = -m.electric_power(-100.0, 300.0) / (100.0 * 300.0);
+        assert!((generating - 0.957833).abs() < 1e-6, "{generating}");
+    }
+
+    #[test]
+    fn battery_limits_bound_the_torque_with_the_inverter() {
+        let m = with_inverter();
+        for w in [-300.0, -2.0, 0.0, 2.0, 150.0, 300.0] {
+            let (lo, hi) = m.torque_range(w, 10000.0, 5000.0);
+            let t_m = m.torque_limit(w);
+            for t in [lo, hi] {
+                let p = m.electric_power(t, w);
+                let at_limit = (p - 10000.0).abs() < 1e-6 || (p + 5000.0).abs() < 1e-6;
+                assert!(
+                    at_limit || (t.abs() - t_m).abs() < 1e-9,
+                    "ω {w}: T {t} P {p}"
+                );
+                assert!(
+                    (-5000.0 - 1e-6..=10000.0 + 1e-6).contains(&p),
+                    "ω {w}: T {t} P {p}"
+                );
+            }
+            assert!(lo < hi);
+        }
+        // A battery that gives nothing: only the torque of least power, which at standstill
+        // is zero (every torque costs inverter and copper losses).
+        assert_eq!(m.torque_range(0.0, 0.0, 0.0), (0.0, 0.0));
     }
 }

@@ -188,23 +188,34 @@ def test_geared_neutral_with_free_sun_then_launch(make_hybrid, hybrid_md):
     assert not any(m.status > 1 for m in inst.log), format_log(inst.log)
 
 
+def k0_drag_torque(p: dict, slip: float) -> float:
+    """The open-clutch drag law (HybridVehicle doc, "Open-clutch drag"): c·slip up to
+    drag.criticalSlipSpeed, then falling as (criticalSlipSpeed/slip)^decayExponent (oil at its
+    reference temperature and clearance, the defaults)."""
+    c, wc, m = p["k0.dragCoefficient"], p["drag.criticalSlipSpeed"], p["drag.decayExponent"]
+    if abs(slip) <= wc:
+        return c * slip
+    return c * wc * math.copysign(1.0, slip) * (wc / abs(slip)) ** m
+
+
 def test_geared_neutral_with_k0_drag(make_hybrid, hybrid_md):
     """Default parameters (K0 drag 0.01 N·m·s/rad). The open K0 drags the sun towards the ring
-    with T = c (w_ring - w_sun); that torque reaches the carrier as (1 + z) T.
+    with T = T_drag(w_ring - w_sun) (k0_drag_torque); that torque reaches the carrier as (1 + z) T.
 
-    * MG torque cancelling the drag (-c (w_ICE - w_MG), the ring speed taken as the engine's):
+    * MG torque cancelling the drag (-T_drag(w_ICE - w_MG), the ring speed taken as the engine's):
       the sun is free again and the gearbox input stays at rest within ±1 rpm.
-    * MG torque 0: (1 + z) c Δw is compared with the rolling resistance the carrier can lean on in
-      gear 1, m g Cr r / (i1 i_fd); here it is larger, so the vehicle must creep forward."""
+    * MG torque 0: (1 + z) T_drag(Δw) is compared with the rolling resistance the carrier can lean on in
+      gear 1, m g Cr r / (i1 i_fd): if larger the vehicle must creep forward, else stay at rest
+      (with the default drag law it is smaller; with drag.criticalSlipSpeed = 1e6, the linear
+      law, it was larger)."""
     p = parameter_values(hybrid_md)
     z = input_pgs_ratio(p)
-    c = p["k0.dragCoefficient"]
     loop = geared_neutral_start(make_hybrid, {}, "gn-drag")
     saved = loop.inst.fmu.getFMUstate()
     t_release = loop.t
 
     loop.run(2.5, H, lambda lp: {"transmissionLock": False,
-                                 "mgTorqueRequest": -c * (lp.last["iceSpeed"] - lp.last["mgSpeed"])})
+                                 "mgTorqueRequest": -k0_drag_torque(p, lp.last["iceSpeed"] - lp.last["mgSpeed"])})
     r = loop.result(since=t_release + 0.5)
     assert (r["gear"] == 1).all(), f"gear 1 not engaged: {set(r['gear'])}"
     assert np.abs(r["gearboxInputSpeed"]).max() < INPUT_AT_REST, (
@@ -220,15 +231,22 @@ def test_geared_neutral_with_k0_drag(make_hybrid, hybrid_md):
     loop2.run(2.5, H, lambda lp: {"transmissionLock": False, "mgTorqueRequest": 0.0})
     r2 = loop2.result(since=t_release + 0.5)
     slip = r2["iceSpeed"][0] - r2["mgSpeed"][0]
-    drive = (1 + z) * c * slip
+    drive = (1 + z) * k0_drag_torque(p, slip)
     hold = (p["vehicle.mass"] * GRAVITY * p["vehicle.rollingResistance"] * p["vehicle.wheelRadius"]
             / (gear_ratio(p, 1) * p["finalDrive.ratio"]))
-    assert drive > hold, f"scenario: drag at the carrier {drive:.2f} N·m should exceed the hold {hold:.2f} N·m"
-    assert r2["gearboxInputSpeed"][-1] > INPUT_AT_REST and r2["vehicleSpeed"][-1] > 0, (
-        f"MG torque 0: the K0 drag ({drive:.2f} N·m at the carrier) exceeds the rolling resistance "
-        f"hold ({hold:.2f} N·m) but the vehicle does not creep: gearbox input "
-        f"{r2['gearboxInputSpeed'][-1]:.3g} rad/s, vehicle {r2['vehicleSpeed'][-1]:.3g} m/s"
-    )
+    if drive > hold:
+        assert r2["gearboxInputSpeed"][-1] > INPUT_AT_REST and r2["vehicleSpeed"][-1] > 0, (
+            f"MG torque 0: the K0 drag ({drive:.2f} N·m at the carrier) exceeds the rolling resistance "
+            f"hold ({hold:.2f} N·m) but the vehicle does not creep: gearbox input "
+            f"{r2['gearboxInputSpeed'][-1]:.3g} rad/s, vehicle {r2['vehicleSpeed'][-1]:.3g} m/s"
+        )
+    else:
+        # The default drag law: the film has broken up at this slip (about 330 rad/s), the drag
+        # at the carrier (2.7 N·m) stays below the hold (6.1 N·m): the vehicle stays at rest.
+        assert np.abs(r2["vehicleSpeed"]).max() < 1e-3, (
+            f"MG torque 0: the K0 drag ({drive:.2f} N·m at the carrier) is below the rolling resistance "
+            f"hold ({hold:.2f} N·m) but the vehicle moves: {np.abs(r2['vehicleSpeed']).max():.3g} m/s"
+        )
     inst.fmu.freeFMUstate(saved)
 
 

@@ -18,6 +18,8 @@ mod params;
 mod variables;
 
 use crate::components::battery::{Battery, BatteryParams};
+use crate::components::clutch_drag::DragLaw;
+use crate::components::engine_thermal::{EngineThermal, ThermalParams};
 use crate::components::ice::{Ice, IceEvent, IceParams};
 use crate::components::lepelletier::Gear;
 use crate::components::mesh_loss::mesh_loss_torque;
@@ -60,6 +62,17 @@ struct Elements {
     final_drive_row: usize,
     input_pgs_loss: usize,
     final_drive_loss: usize,
+    /// The one-way clutch between the ring (DMF secondary) and the housing, if fitted.
+    one_way_clutch: Option<usize>,
+}
+
+/// The nonlinear part of an open wet clutch's drag: the network's linear drag coupling (c·Δω,
+/// implicit) plus a torque pair carrying the rest of the drag law (explicit).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct DragPair {
+    coupling: usize,
+    pair: usize,
+    coefficient: f64,
 }
 
 /// Energy accounts since the start [J].
@@ -77,6 +90,8 @@ struct Energies {
     clutch_loss: f64,
     gear_loss: f64,
     dmf_loss: f64,
+    inverter_loss: f64,
+    clutch_drag: f64,
     initial_stored: f64,
 }
 
@@ -89,7 +104,14 @@ pub struct HybridVehicle {
     k0_params: WetClutchParams,
     input_pgs_efficiency: f64,
     z_input: f64,
+    thermal_params: ThermalParams,
+    drag_law: DragLaw,
+    /// Viscosity and clearance factor of the drag law (constant: fixed parameters).
+    drag_film: f64,
+    drag_pairs: Vec<DragPair>,
+    one_way_capacity: f64,
     ice: Ice,
+    thermal: EngineThermal,
     battery: Battery,
     k0: WetClutch,
     transmission: Transmission,
@@ -153,6 +175,13 @@ fn commanded_currents(values: &Values) -> [f64; 5] {
     ]
 }
 
+fn node_speed(omega: &[f64], n: Node) -> f64 {
+    match n {
+        Node::Body(i) => omega[i],
+        _ => 0.0,
+    }
+}
+
 fn body(n: Node) -> usize {
     match n {
         Node::Body(i) => i,
@@ -187,8 +216,27 @@ impl HybridVehicle {
         let k0_cap = self.k0.capacity(&self.k0_params);
         self.capacity[self.e.k0] = k0_cap;
         self.static_capacity[self.e.k0] = self.k0.static_capacity(&self.k0_params);
-        self.capacity[self.e.ice_friction] = self.ice_params.friction_torque;
-        self.static_capacity[self.e.ice_friction] = self.ice_params.friction_torque;
+        // Engine friction, raised while cold: f·T0 here and (f − 1)·c1·|ω| on top of the
+        // network's warm viscous damper c1, so that the engine feels f·(T0 + c1·ω).
+        let f = self.ice.friction_factor;
+        let ice_friction = f * self.ice_params.friction_torque
+            + (f - 1.0) * self.ice_params.viscous_friction * w[self.b.engine].abs();
+        self.capacity[self.e.ice_friction] = ice_friction;
+        self.static_capacity[self.e.ice_friction] = ice_friction;
+        // One-way clutch: holds the ring against turning backwards (and stops it if it does),
+        // overruns freely forwards. While locked it keeps holding as long as it pushed the
+        // ring forwards in the last step; a forward drive frees it (one step later).
+        if let Some(o) = self.e.one_way_clutch {
+            // (Locked, the ring's speed is round-off: only the torque tells the direction.)
+            let engaged = if self.state.mode[o] == FrictionMode::Locked {
+                self.result.friction_torque.get(o).is_some_and(|t| *t < 0.0)
+            } else {
+                w[self.b.ring] < 0.0
+            };
+            let c = if engaged { self.one_way_capacity } else { 0.0 };
+            self.capacity[o] = c;
+            self.static_capacity[o] = c;
+        }
         self.capacity[self.e.brake] = self.brake_torque;
         self.static_capacity[self.e.brake] = self.brake_torque;
         let rolling = v.mass * GRAVITY * v.rolling_resistance * grade.cos() * v.wheel_radius;
@@ -218,6 +266,13 @@ impl HybridVehicle {
         let t_output = final_drive_reaction / v.final_drive_ratio;
         self.pair_torque[self.e.final_drive_loss] =
             mesh_loss_torque(v.final_drive_efficiency, t_output, w[self.b.gearbox_output]);
+        // Open wet clutches: the drag law beyond the linear drag the network applies.
+        for d in &self.drag_pairs {
+            let cp = &self.net.couplings[d.coupling];
+            let slip = node_speed(w, cp.a) - node_speed(w, cp.b);
+            self.pair_torque[d.pair] =
+                self.drag_law.torque(d.coefficient, self.drag_film, slip) - d.coefficient * slip;
+        }
     }
 
     /// Reaction of a permanent constraint in the last step (zero before the first).
@@ -307,8 +362,11 @@ impl HybridVehicle {
         let mut omega0 = std::mem::take(&mut self.omega0);
         omega0.clear();
         omega0.extend_from_slice(&self.state.omega);
-        // Engine.
+        // Engine, with the friction of its present temperature.
         let w_eng = omega0[self.b.engine];
+        self.ice.friction_factor = self
+            .thermal_params
+            .friction_factor(self.thermal.temperature);
         let event = self.ice.step(
             &self.ice_params,
             values.boolean(vars::ICE_ON),
@@ -451,13 +509,22 @@ impl HybridVehicle {
         en.ice_loss += fuel - indicated;
         self.fuel_mass_flow = fuel / self.ice_params.heating_value / h;
         self.fuel_mass += fuel / self.ice_params.heating_value;
-        en.ice_friction += r.friction_work[e.ice_friction] + r.coupling_work[e.ice_viscous];
+        let friction = r.friction_work[e.ice_friction] + r.coupling_work[e.ice_viscous];
+        en.ice_friction += friction;
+        // Warm-up: a share of the fuel heat while firing, the friction work while dragged.
+        let heat = if self.ice.running {
+            self.thermal_params.heat_fraction * fuel
+        } else {
+            friction
+        };
+        self.thermal.step(&self.thermal_params, heat / h, h);
         // Motor-generator and battery, at the mean speed of the step (exact with the work).
         let w_mean = 0.5 * (omega0[self.b.mg] + self.state.omega[self.b.mg]);
         let mechanical = r.external_work[self.b.mg];
         let loss = self.mg_params.loss(self.mg_torque, w_mean) * h;
         self.mg_electric_power = (mechanical + loss) / h;
         en.mg_loss += loss;
+        en.inverter_loss += self.mg_params.inverter_loss(self.mg_torque) * h;
         let aux = self.aux_power;
         let (chemical, resistive) =
             self.battery
@@ -469,6 +536,9 @@ impl HybridVehicle {
         en.road += r.friction_work[e.rolling] - r.external_work[self.b.wheel];
         en.brake += r.friction_work[e.brake];
         en.clutch_loss += r.friction_work[e.k0] + gearbox_friction;
+        if let Some(o) = e.one_way_clutch {
+            en.clutch_loss += r.friction_work[o];
+        }
         let drag: f64 = self
             .net
             .frictions
@@ -477,6 +547,12 @@ impl HybridVehicle {
             .map(|c| r.coupling_work[c])
             .sum();
         en.gear_loss += drag - r.pair_work.iter().sum::<f64>();
+        en.clutch_drag += drag
+            - self
+                .drag_pairs
+                .iter()
+                .map(|d| r.pair_work[d.pair])
+                .sum::<f64>();
         en.dmf_loss += r.coupling_damping[e.dmf];
         let v0 = omega0[self.b.wheel] * self.vehicle.wheel_radius;
         self.distance += 0.5 * (v0 + self.vehicle_speed()) * h;
@@ -571,6 +647,10 @@ impl HybridVehicle {
         values.set_real(ev::CLUTCH_LOSS, en.clutch_loss);
         values.set_real(ev::GEAR_LOSS, en.gear_loss);
         values.set_real(ev::DMF_LOSS, dmf_loss);
+        values.set_real(ev::INVERTER_LOSS, en.inverter_loss);
+        values.set_real(ev::CLUTCH_DRAG, en.clutch_drag);
+        values.set_real(vars::engine::COOLANT_TEMPERATURE, self.thermal.temperature);
+        values.set_real(vars::engine::FRICTION_FACTOR, self.ice.friction_factor);
         values.set_real(ev::STORED, stored);
         let sinks = en.road
             + en.brake
@@ -602,6 +682,14 @@ impl Model for HybridVehicle {
         same("mg_params", &self.mg_params, &r.mg_params)?;
         same("battery_params", &self.battery_params, &r.battery_params)?;
         same("k0_params", &self.k0_params, &r.k0_params)?;
+        same("thermal_params", &self.thermal_params, &r.thermal_params)?;
+        same("drag_law", &self.drag_law, &r.drag_law)?;
+        same("drag_pairs", &self.drag_pairs, &r.drag_pairs)?;
+        same(
+            "one_way_capacity",
+            &self.one_way_capacity,
+            &r.one_way_capacity,
+        )?;
         same(
             "input_pgs_efficiency",
             &self.input_pgs_efficiency,
@@ -616,6 +704,13 @@ impl Model for HybridVehicle {
         self.k0.check_restored()?;
         within("battery.soc", self.battery.soc, 0.0, 1.0)?;
         within("soc_limit", f64::from(self.soc_limit), -1.0, 1.0)?;
+        within(
+            "engine temperature",
+            self.thermal.temperature,
+            150.0,
+            1000.0,
+        )?;
+        within("engine friction factor", self.ice.friction_factor, 0.0, 1e3)?;
         within("fuel_mass", self.fuel_mass, 0.0, f64::MAX)
     }
 
@@ -628,6 +723,9 @@ impl Model for HybridVehicle {
         let vehicle = params::vehicle(values)?;
         let ice_params = params::ice(values)?;
         let mg_params = params::mg(values);
+        let thermal_params = params::thermal(values)?;
+        let drag_law = params::drag_law(values)?;
+        let one_way_capacity = values.real(vars::ice::one_way_clutch::TORQUE_CAPACITY);
         let battery_params = params::battery(values)?;
         let k0_params = read_wet_clutch_params!(values, vars::k0, "k0.")?;
         let transmission_params = read_transmission_params!(values, vars::gearbox, "gearbox.")?;
@@ -675,6 +773,24 @@ impl Model for HybridVehicle {
         let input_pgs_loss = net.torque_pair(carrier, mg);
         let final_drive_loss = net.torque_pair(Node::Ground, gearbox_output);
         debug_assert_eq!(input_pgs_loss, 3);
+        let one_way_clutch =
+            (one_way_capacity > 0.0).then(|| net.friction(ring, Node::Ground, 0.0));
+        let drag_couplings: Vec<usize> = net
+            .frictions
+            .iter()
+            .filter_map(|f| f.drag_coupling)
+            .collect();
+        let drag_pairs: Vec<DragPair> = drag_couplings
+            .into_iter()
+            .map(|c| {
+                let (a, b) = (net.couplings[c].a, net.couplings[c].b);
+                DragPair {
+                    coupling: c,
+                    pair: net.torque_pair(a, b),
+                    coefficient: net.couplings[c].damping,
+                }
+            })
+            .collect();
         let b = Bodies {
             engine: body(engine),
             ring: body(ring),
@@ -694,6 +810,7 @@ impl Model for HybridVehicle {
             final_drive_row,
             input_pgs_loss,
             final_drive_loss,
+            one_way_clutch,
         };
         let k0_clutch = WetClutch::steady(&k0_params, values.real(vars::K0_SOLENOID_CURRENT));
         let battery = Battery::new(&battery_params, values.real(vars::battery::SOC_START));
@@ -708,7 +825,18 @@ impl Model for HybridVehicle {
             k0_params,
             input_pgs_efficiency: values.real(vars::input_pgs::MESH_EFFICIENCY),
             z_input,
-            ice: Ice::default(),
+            thermal: EngineThermal {
+                temperature: values.real(vars::engine::INITIAL_COOLANT_TEMPERATURE),
+            },
+            ice: Ice::with_friction_factor(
+                thermal_params
+                    .friction_factor(values.real(vars::engine::INITIAL_COOLANT_TEMPERATURE)),
+            ),
+            drag_film: drag_law.film_factor(),
+            thermal_params,
+            drag_law,
+            drag_pairs,
+            one_way_capacity,
             battery,
             k0: k0_clutch,
             transmission,

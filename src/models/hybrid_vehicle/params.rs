@@ -2,6 +2,8 @@
 
 use super::variables as vars;
 use crate::components::battery::BatteryParams;
+use crate::components::clutch_drag::DragLaw;
+use crate::components::engine_thermal::ThermalParams;
 use crate::components::ice::IceParams;
 use crate::components::motor_generator::MgParams;
 use crate::components::table::Table1D;
@@ -93,7 +95,51 @@ pub fn mg(values: &Values) -> MgParams {
         copper_loss: values.real(v::COPPER_LOSS_COEFFICIENT),
         iron_loss: values.real(v::IRON_LOSS_COEFFICIENT),
         friction_loss: values.real(v::FRICTION_LOSS_COEFFICIENT),
+        inverter_linear_loss: values.real(v::inverter::LINEAR_LOSS_COEFFICIENT),
+        inverter_quadratic_loss: values.real(v::inverter::QUADRATIC_LOSS_COEFFICIENT),
     }
+}
+
+pub fn thermal(values: &Values) -> Result<ThermalParams, String> {
+    use vars::engine as v;
+    let p = ThermalParams {
+        capacity: values.real(v::THERMAL_CAPACITY),
+        heat_fraction: values.real(v::HEAT_FRACTION),
+        ambient_conductance: values.real(v::AMBIENT_CONDUCTANCE),
+        radiator_conductance: values.real(v::RADIATOR_CONDUCTANCE),
+        thermostat_temperature: values.real(v::THERMOSTAT_TEMPERATURE),
+        thermostat_band: values.real(v::THERMOSTAT_BAND),
+        ambient_temperature: values.real(vars::ambient::TEMPERATURE),
+        reference_temperature: values.real(v::FRICTION_REFERENCE_TEMPERATURE),
+        friction_exponent: values.real(v::FRICTION_VISCOSITY_EXPONENT),
+        vogel_b: values.real(v::oil::VOGEL_B),
+        vogel_c: values.real(v::oil::VOGEL_C),
+    };
+    p.validate("")?;
+    let t0 = values.real(v::INITIAL_COOLANT_TEMPERATURE);
+    if t0 < p.vogel_c + 20.0 {
+        return Err(format!(
+            "engine.initialCoolantTemperature = {t0} K is below {} K, where the oil's Vogel equation (engine.oil.vogelC) does not hold",
+            p.vogel_c + 20.0
+        ));
+    }
+    Ok(p)
+}
+
+pub fn drag_law(values: &Values) -> Result<DragLaw, String> {
+    use vars::drag as v;
+    let law = DragLaw {
+        oil_temperature: values.real(v::OIL_TEMPERATURE),
+        reference_temperature: values.real(v::REFERENCE_TEMPERATURE),
+        vogel_b: values.real(v::oil::VOGEL_B),
+        vogel_c: values.real(v::oil::VOGEL_C),
+        clearance: values.real(v::CLEARANCE),
+        reference_clearance: values.real(v::REFERENCE_CLEARANCE),
+        critical_slip_speed: values.real(v::CRITICAL_SLIP_SPEED),
+        decay_exponent: values.real(v::DECAY_EXPONENT),
+    };
+    law.validate()?;
+    Ok(law)
 }
 
 pub fn battery(values: &Values) -> Result<BatteryParams, String> {
