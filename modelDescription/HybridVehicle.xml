@@ -1691,6 +1691,58 @@
     <ScalarVariable name="energy.clutchDrag" valueReference="466" description="Drag of the open wet clutches (K0 and the five shift elements) since the start (part of energy.gearLoss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- 386 -->
+    <ScalarVariable name="energy.tyreLoss" valueReference="467" description="Longitudinal slip losses of the driven tyres since the start (sliding, and the relaxation of the tread deflection)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 387 -->
+    <ScalarVariable name="tyreSlip" valueReference="468" description="Longitudinal slip of the driven tyres, (wheel speed * radius - vehicle speed) / max(|vehicle speed|, 0.5 m/s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 388 -->
+    <ScalarVariable name="tyreForce" valueReference="469" description="Longitudinal force of the driven tyres on the vehicle (positive driving)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 389 -->
+    <ScalarVariable name="road.frictionCoefficient" valueReference="470" description="Peak tyre-road friction coefficient (dry asphalt 0.8-0.9, wet 0.5-0.7, snow 0.2, ice 0.1: Wong, Theory of Ground Vehicles, table 1.3); the driven axle transmits at most this times its normal load" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="1.5" start="0.9"/>
+    </ScalarVariable>
+    <!-- 390 -->
+    <ScalarVariable name="tyre.slidingFrictionRatio" valueReference="471" description="Sliding over peak friction coefficient (dry asphalt 0.75/0.9): a spinning or locked tyre transmits this share of the peak force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1.0" start="0.83"/>
+    </ScalarVariable>
+    <!-- 391 -->
+    <ScalarVariable name="tyre.slipStiffnessCoefficient" valueReference="472" description="Longitudinal slip stiffness of the driven axle per normal load at its static load, C_kappa / F_z (passenger-car tyres 15-20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="100.0" start="16.0"/>
+    </ScalarVariable>
+    <!-- 392 -->
+    <ScalarVariable name="tyre.relaxationLength" valueReference="473" description="Longitudinal relaxation length sigma = C_kappa / C_x (slip stiffness over carcass stiffness): the tread deflection follows the slip over this distance rolled" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="2.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 393 -->
+    <ScalarVariable name="tyre.damping" valueReference="474" description="Damping of the tyre's tread deflection at the wheel (low-speed damping of the wheel's oscillation on the tyre compliance)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 394 -->
+    <ScalarVariable name="tyre.rigid" valueReference="475" description="true (default): rigid tyres without slip or friction limit (wheels and vehicle one body); false: longitudinal slip with the road friction limit (road.frictionCoefficient, tyre.*). Default rigid until the explicit mesh-loss torques handle the drivetrain's oscillation on the tyre compliance at standstill (see the HybridVehicle documentation)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 395 -->
+    <ScalarVariable name="vehicle.drivenAxleLoadShare" valueReference="476" description="Share of the vehicle weight on the driven (rear) axle at rest on the level" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="0.9" start="0.48"/>
+    </ScalarVariable>
+    <!-- 396 -->
+    <ScalarVariable name="vehicle.cgHeight" valueReference="477" description="Height of the centre of gravity (load transfer to the driven rear axle: m a h / L)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="2.0" start="0.68"/>
+    </ScalarVariable>
+    <!-- 397 -->
+    <ScalarVariable name="vehicle.wheelbase" valueReference="478" description="Wheelbase L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1.0" max="6.0" start="2.9"/>
+    </ScalarVariable>
+    <!-- 398 -->
+    <ScalarVariable name="vehicle.drivenWheelCount" valueReference="479" description="Wheels on the driven axle (their inertia turns with the drivetrain; the others with the vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10" start="2"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -1762,6 +1814,9 @@
       <Unknown index="372" dependencies=""/>
       <Unknown index="375" dependencies=""/>
       <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="289" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
@@ -1831,6 +1886,9 @@
       <Unknown index="372" dependencies=""/>
       <Unknown index="375" dependencies=""/>
       <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -13,5 +13,6 @@ pub mod shift_control;
 pub mod shift_monitor;
 pub mod table;
 pub mod transmission;
+pub mod tyre;
 pub mod valve;
 pub mod wet_clutch;

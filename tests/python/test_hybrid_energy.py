@@ -30,11 +30,11 @@ from test_hybrid_support import (  # noqa: F401 (fixtures)
 H = 1e-3
 
 SINKS = ["road", "brake", "iceLoss", "iceFriction", "mgLoss", "batteryLoss", "auxiliary",
-         "clutchLoss", "gearLoss", "dmfLoss"]
+         "clutchLoss", "gearLoss", "dmfLoss", "tyreLoss"]
 #: Accounts that only grow (every one is a dissipation or a one-way flow; the road on a flat
 #: road is rolling resistance + aerodynamic drag).
 MONOTONIC = ["fuel", "road", "brake", "iceLoss", "iceFriction", "mgLoss", "batteryLoss", "auxiliary",
-             "clutchLoss", "gearLoss"]
+             "clutchLoss", "gearLoss", "tyreLoss"]
 
 
 class DriveScript:

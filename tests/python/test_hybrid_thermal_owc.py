@@ -134,3 +134,49 @@ def test_drag_energy_is_part_of_the_gear_loss(make_hybrid):
     lin.run(3.0, H)
     assert lin.last["energy.clutchDrag"] >= last["energy.clutchDrag"] - 1e-9
     assert np.isfinite(lin.last["energy.clutchDrag"])
+
+
+def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md):
+    """Slipping tyres (tyre.rigid = false) on a low-friction road (mu = 0.3): an electric launch
+    in first gear with the MG at its 240 N·m (K0 open, engine side held by the one-way clutch)
+    asks for about 24 kN at the driven wheels, far above the grip, so the driven wheels spin and
+    the tyres transmit their sliding force mu_s F_z with the rear-axle load transfer:
+
+        m_v a = mu_s m (g s + a h/L) - m g C_r  ->  a = g (mu_s s - C_r) / (m_v/m - mu_s h/L),
+
+    m_v the vehicle body's mass (the vehicle plus the undriven wheels at the wheel radius,
+    2 J_w / r^2), mu_s = 0.83 mu. Defaults: mu_s = 0.249, s = 0.48, h = 0.68 m, L = 2.9 m,
+    C_r = 0.01, m_v/m = 1 + 2/(0.36^2 2150) = 1.007177: a = 9.80665 (0.249 0.48 - 0.01) /
+    (1.007177 - 0.249 0.68/2.9) = 1.07403/0.94879 = 1.13199 m/s^2 (aerodynamic drag at
+    these speeds, below 0.05 % of the force, is left out of the closed form and of the
+    tolerance)."""
+    values = {"tyre.rigid": False, "road.frictionCoefficient": 0.3, "iceOn": False,
+              "k0SolenoidCurrent": 0.0, "gearDemand": 1, "mgTorqueRequest": 240.0, "brakeTorqueRequest": 0.0}
+    p = parameter_values(hybrid_md, values)
+    inst = make_hybrid("traction", values=values)
+    loop = HybridLoop(inst)
+    loop.run(1.5, 0.01)
+    r = loop.result()
+    g = 9.80665
+    m, rw = p["vehicle.mass"], p["vehicle.wheelRadius"]
+    undriven = (p["vehicle.wheelCount"] - p["vehicle.drivenWheelCount"]) * p["vehicle.wheelInertia"]
+    mv = m + undriven / rw**2
+    mu_s = p["road.frictionCoefficient"] * p["tyre.slidingFrictionRatio"]
+    s, hl, cr = p["vehicle.drivenAxleLoadShare"], p["vehicle.cgHeight"] / p["vehicle.wheelbase"], p["vehicle.rollingResistance"]
+    a = g * (mu_s * s - cr) / (mv / m - mu_s * hl)
+    assert abs(a - 1.13199) < 1e-4, a
+    sel = (r["time"] > 0.5) & (r["time"] <= 1.5)
+    v = r["vehicleSpeed"]
+    assert (r["tyreSlip"][sel] > 0.5).all(), f"the driven wheels should spin: slip {r['tyreSlip'][sel].min():.3f}"
+    k0, k1 = np.argmax(sel), len(v) - 1
+    got = (v[k1] - v[k0]) / (r["time"][k1] - r["time"][k0])
+    assert abs(got - a) < 1e-3 * a, f"mean acceleration {got:.5f} m/s^2, closed form {a:.5f} m/s^2"
+    fz = m * (g * s + a * hl)
+    assert abs(r["tyreForce"][-1] - mu_s * fz) < 2e-3 * mu_s * fz, (r["tyreForce"][-1], mu_s * fz)
+    # Rigid tyres (the former model) would launch at several times that.
+    rigid = HybridLoop(make_hybrid("traction-rigid", values={**values, "tyre.rigid": True}))
+    rigid.run(1.5, 0.01)
+    assert rigid.last["vehicleSpeed"] > 2.0 * v[-1]
+    fuel_battery = abs(r["energy.battery"][-1])
+    assert abs(r["energy.balanceError"][-1]) < 1e-3 * fuel_battery
+    assert r["energy.tyreLoss"][-1] > 0.0

@@ -25,6 +25,7 @@ use crate::components::lepelletier::Gear;
 use crate::components::mesh_loss::mesh_loss_torque;
 use crate::components::motor_generator::MgParams;
 use crate::components::transmission::Transmission;
+use crate::components::tyre::TyreParams;
 use crate::components::wet_clutch::{WetClutch, WetClutchParams};
 use crate::mechanics::{
     operators, solver, FrictionMode, Network, NetworkState, Node, StepInputs, StepResult, Workspace,
@@ -46,7 +47,12 @@ struct Bodies {
     mg: usize,
     carrier: usize,
     gearbox_output: usize,
+    /// The driven wheels (with rigid tyres also the vehicle: then `vehicle` is this body).
     wheel: usize,
+    /// The vehicle mass and the undriven wheels, at the wheel radius.
+    vehicle: usize,
+    /// The contact patch of the driven tyres (between grip and tread deflection).
+    patch: Option<usize>,
 }
 
 /// Indices of the network elements the model drives or reads.
@@ -64,6 +70,9 @@ struct Elements {
     final_drive_loss: usize,
     /// The one-way clutch between the ring (DMF secondary) and the housing, if fitted.
     one_way_clutch: Option<usize>,
+    /// Tyre grip limit (wheel to patch) and tread deflection (patch to vehicle), unless rigid.
+    grip: Option<usize>,
+    tyre: Option<usize>,
 }
 
 /// The nonlinear part of an open wet clutch's drag: the network's linear drag coupling (c·Δω,
@@ -92,6 +101,7 @@ struct Energies {
     dmf_loss: f64,
     inverter_loss: f64,
     clutch_drag: f64,
+    tyre_loss: f64,
     initial_stored: f64,
 }
 
@@ -105,6 +115,7 @@ pub struct HybridVehicle {
     input_pgs_efficiency: f64,
     z_input: f64,
     thermal_params: ThermalParams,
+    tyre_params: TyreParams,
     drag_law: DragLaw,
     /// Viscosity and clearance factor of the drag law (constant: fixed parameters).
     drag_film: f64,
@@ -202,7 +213,19 @@ impl HybridVehicle {
     }
 
     fn vehicle_speed(&self) -> f64 {
-        self.state.omega[self.b.wheel] * self.vehicle.wheel_radius
+        self.state.omega[self.b.vehicle] * self.vehicle.wheel_radius
+    }
+
+    /// Normal load of the driven axle now (the load transfer from the last step's
+    /// acceleration).
+    fn driven_axle_load(&self, grade: f64) -> f64 {
+        let a = self
+            .result
+            .acceleration
+            .get(self.b.vehicle)
+            .map_or(0.0, |x| x * self.vehicle.wheel_radius);
+        self.tyre_params
+            .normal_load(self.vehicle.mass, GRAVITY, grade, a)
     }
 
     /// Sets the capacities, external torques and pair torques of the coming network step.
@@ -242,16 +265,22 @@ impl HybridVehicle {
         let rolling = v.mass * GRAVITY * v.rolling_resistance * grade.cos() * v.wheel_radius;
         self.capacity[self.e.rolling] = rolling;
         self.static_capacity[self.e.rolling] = rolling;
+        if let Some(g) = self.e.grip {
+            let load = self.driven_axle_load(grade);
+            let (peak, sliding) = self.tyre_params.capacities(load, self.vehicle.wheel_radius);
+            self.capacity[g] = sliding;
+            self.static_capacity[g] = peak;
+        }
         // External torques (speed-dependent ones taken at the start of the step).
         self.torque.iter_mut().for_each(|t| *t = 0.0);
         self.torque[self.b.engine] = self
             .ice
             .indicated_torque(&self.ice_params, w[self.b.engine]);
         self.torque[self.b.mg] = self.mg_torque;
-        let speed = w[self.b.wheel] * v.wheel_radius;
+        let speed = w[self.b.vehicle] * v.wheel_radius;
         let aero = 0.5 * v.air_density * v.drag_area * speed * speed.abs();
         let climbing = v.mass * GRAVITY * grade.sin();
-        self.torque[self.b.wheel] = -(aero + climbing) * v.wheel_radius;
+        self.torque[self.b.vehicle] = -(aero + climbing) * v.wheel_radius;
         // Mesh losses: transmission, input planetary set, final drive (from the last reactions).
         self.pair_torque[..3].copy_from_slice(&self.transmission.loss_torque);
         let pgs_reaction = self.reaction(self.e.input_pgs_row);
@@ -390,13 +419,12 @@ impl HybridVehicle {
         }
         self.watch_unfired_engine(values.boolean(vars::ICE_ON), w_eng, t_end, h, log);
         // Motor-generator within its own and the battery's limits.
-        let w_mg = omega0[self.b.mg];
         let (p_dis, p_chg) = self.battery_params.power_limits(self.battery.soc, h);
         // The auxiliary load follows the battery: shed as far as the battery cannot supply it.
         self.aux_power = self.battery_params.auxiliary_power.min(p_dis);
         self.check_soc_window(p_dis, p_chg, t_end, log);
         self.mg_range = self.mg_params.torque_range(
-            w_mg,
+            omega0[self.b.mg],
             (p_dis - self.aux_power).max(0.0),
             p_chg + self.aux_power,
         );
@@ -446,6 +474,7 @@ impl HybridVehicle {
             static_capacity: &self.static_capacity,
             pair_torque: &self.pair_torque,
         };
+        let tread_before = self.e.tyre.map_or(0.0, |c| self.state.twist[c]);
         solver::step(
             &self.net,
             &mut self.state,
@@ -454,6 +483,23 @@ impl HybridVehicle {
             &mut self.ws,
             &mut self.result,
         );
+        // Tyre relaxation: the tread deflection relaxes as the tyre rolls (its spring energy
+        // given up is slip loss).
+        let mut tread_relaxed = 0.0;
+        if let Some(c) = self.e.tyre {
+            let integrated = self.state.twist[c];
+            let v_mean = 0.5
+                * (omega0[self.b.vehicle] + self.state.omega[self.b.vehicle])
+                * self.vehicle.wheel_radius;
+            let r = self.vehicle.wheel_radius;
+            let x = self
+                .tyre_params
+                .relax(tread_before * r, integrated * r, v_mean, h)
+                / r;
+            let k = self.net.couplings[c].stiffness;
+            tread_relaxed = 0.5 * k * (integrated * integrated - x * x);
+            self.state.twist[c] = x;
+        }
         if self.result.unresolved {
             log_warning!(
                 log,
@@ -471,7 +517,7 @@ impl HybridVehicle {
         let output_torque = self.output_torque();
         // The mean acceleration of the step, from the speed change: it is what the integrated
         // speed shows (the same bits on every platform, as the speeds are).
-        let w = self.b.wheel;
+        let w = self.b.vehicle;
         let acceleration = (self.state.omega[w] - omega0[w]) / h * self.vehicle.wheel_radius;
         let gearbox_friction = self.transmission.after_network_step(
             &self.net,
@@ -486,6 +532,7 @@ impl HybridVehicle {
             log,
         );
         self.account(h, gearbox_friction, &omega0);
+        self.energies.tyre_loss += tread_relaxed;
         self.omega0 = omega0;
         self.modes_before = modes_before;
     }
@@ -533,7 +580,10 @@ impl HybridVehicle {
         en.battery_loss += resistive;
         en.auxiliary += aux * h;
         // Road, brakes, clutches, gears, DMF.
-        en.road += r.friction_work[e.rolling] - r.external_work[self.b.wheel];
+        en.road += r.friction_work[e.rolling] - r.external_work[self.b.vehicle];
+        if let (Some(g), Some(c)) = (e.grip, e.tyre) {
+            en.tyre_loss += r.friction_work[g] + r.coupling_damping[c];
+        }
         en.brake += r.friction_work[e.brake];
         en.clutch_loss += r.friction_work[e.k0] + gearbox_friction;
         if let Some(o) = e.one_way_clutch {
@@ -554,7 +604,7 @@ impl HybridVehicle {
                 .map(|d| r.pair_work[d.pair])
                 .sum::<f64>();
         en.dmf_loss += r.coupling_damping[e.dmf];
-        let v0 = omega0[self.b.wheel] * self.vehicle.wheel_radius;
+        let v0 = omega0[self.b.vehicle] * self.vehicle.wheel_radius;
         self.distance += 0.5 * (v0 + self.vehicle_speed()) * h;
     }
 
@@ -565,7 +615,7 @@ impl HybridVehicle {
         values.set_real(vars::VEHICLE_SPEED, self.vehicle_speed());
         values.set_real(
             vars::VEHICLE_ACCELERATION,
-            self.result.acceleration[b.wheel] * v.wheel_radius,
+            self.result.acceleration[b.vehicle] * v.wheel_radius,
         );
         values.set_real(vars::DISTANCE, self.distance);
         values.set_real(vars::WHEEL_SPEED, w[b.wheel]);
@@ -649,6 +699,18 @@ impl HybridVehicle {
         values.set_real(ev::DMF_LOSS, dmf_loss);
         values.set_real(ev::INVERTER_LOSS, en.inverter_loss);
         values.set_real(ev::CLUTCH_DRAG, en.clutch_drag);
+        values.set_real(ev::TYRE_LOSS, en.tyre_loss);
+        let v_vehicle = w[b.vehicle] * v.wheel_radius;
+        values.set_real(
+            vars::TYRE_SLIP,
+            (w[b.wheel] * v.wheel_radius - v_vehicle) / v_vehicle.abs().max(0.5),
+        );
+        values.set_real(
+            vars::TYRE_FORCE,
+            self.e
+                .tyre
+                .map_or(0.0, |c| self.result.coupling_torque[c] / v.wheel_radius),
+        );
         values.set_real(vars::engine::COOLANT_TEMPERATURE, self.thermal.temperature);
         values.set_real(vars::engine::FRICTION_FACTOR, self.ice.friction_factor);
         values.set_real(ev::STORED, stored);
@@ -661,7 +723,8 @@ impl HybridVehicle {
             + en.auxiliary
             + en.clutch_loss
             + en.gear_loss
-            + dmf_loss;
+            + dmf_loss
+            + en.tyre_loss;
         values.set_real(
             ev::BALANCE_ERROR,
             en.fuel + en.battery - sinks - (stored - en.initial_stored),
@@ -683,6 +746,7 @@ impl Model for HybridVehicle {
         same("battery_params", &self.battery_params, &r.battery_params)?;
         same("k0_params", &self.k0_params, &r.k0_params)?;
         same("thermal_params", &self.thermal_params, &r.thermal_params)?;
+        same("tyre_params", &self.tyre_params, &r.tyre_params)?;
         same("drag_law", &self.drag_law, &r.drag_law)?;
         same("drag_pairs", &self.drag_pairs, &r.drag_pairs)?;
         same(
@@ -724,6 +788,8 @@ impl Model for HybridVehicle {
         let ice_params = params::ice(values)?;
         let mg_params = params::mg(values);
         let thermal_params = params::thermal(values)?;
+        let tyre_params = params::tyre(values);
+        let rigid_tyres = values.boolean(vars::tyre::RIGID);
         let drag_law = params::drag_law(values)?;
         let one_way_capacity = values.real(vars::ice::one_way_clutch::TORQUE_CAPACITY);
         let battery_params = params::battery(values)?;
@@ -745,7 +811,21 @@ impl Model for HybridVehicle {
         let mg = net.body(values.real(vars::mg::INERTIA));
         let carrier = net.body(values.real(vars::input_pgs::CARRIER_INERTIA));
         let gearbox_output = net.body(values.real(vars::final_drive::INERTIA));
-        let wheel = net.body(vehicle.wheel_body_inertia());
+        // Rigid tyres: the wheels and the vehicle are one body. Otherwise the driven wheels are
+        // a body of their own, on the vehicle through grip and tread deflection.
+        let (wheel, vehicle_body, patch) = if rigid_tyres {
+            let w = net.body(vehicle.wheel_body_inertia());
+            (w, w, None)
+        } else {
+            let r = vehicle.wheel_radius;
+            let w = net.body(vehicle.driven_wheel_inertia);
+            let body = net.body(
+                vehicle.mass * r * r + vehicle.wheel_inertia_total - vehicle.driven_wheel_inertia,
+            );
+            // The contact patch: a small inertia (1 % of the driven wheels') between the two.
+            let patch = net.body(0.01 * vehicle.driven_wheel_inertia);
+            (w, body, Some(patch))
+        };
         // The transmission first, so that its loss pairs are pairs 0..3.
         let transmission = Transmission::new(
             &mut net,
@@ -761,8 +841,10 @@ impl Model for HybridVehicle {
         net.gear(gearbox_output, wheel, 1.0 / vehicle.final_drive_ratio);
         let ice_friction = net.friction(engine, Node::Ground, 0.0);
         let k0 = net.friction(ring, mg, values.real(vars::k0::DRAG_COEFFICIENT));
-        let brake = net.friction(wheel, Node::Ground, 0.0);
-        let rolling = net.friction(wheel, Node::Ground, 0.0);
+        // Friction brakes and rolling resistance act on the vehicle body (the brakes of all four
+        // wheels; their slip is not modelled).
+        let brake = net.friction(vehicle_body, Node::Ground, 0.0);
+        let rolling = net.friction(vehicle_body, Node::Ground, 0.0);
         let dmf = net.coupling(
             engine,
             ring,
@@ -775,6 +857,16 @@ impl Model for HybridVehicle {
         debug_assert_eq!(input_pgs_loss, 3);
         let one_way_clutch =
             (one_way_capacity > 0.0).then(|| net.friction(ring, Node::Ground, 0.0));
+        let (grip, tyre) = match patch {
+            Some(patch) => {
+                let k = tyre_params.stiffness(vehicle.mass, GRAVITY, vehicle.wheel_radius);
+                (
+                    Some(net.friction(wheel, patch, 0.0)),
+                    Some(net.coupling(patch, vehicle_body, k, tyre_params.damping)),
+                )
+            }
+            None => (None, None),
+        };
         let drag_couplings: Vec<usize> = net
             .frictions
             .iter()
@@ -798,6 +890,8 @@ impl Model for HybridVehicle {
             carrier: body(carrier),
             gearbox_output: body(gearbox_output),
             wheel: body(wheel),
+            vehicle: body(vehicle_body),
+            patch: patch.map(body),
         };
         let e = Elements {
             ice_friction,
@@ -811,6 +905,8 @@ impl Model for HybridVehicle {
             input_pgs_loss,
             final_drive_loss,
             one_way_clutch,
+            grip,
+            tyre,
         };
         let k0_clutch = WetClutch::steady(&k0_params, values.real(vars::K0_SOLENOID_CURRENT));
         let battery = Battery::new(&battery_params, values.real(vars::battery::SOC_START));
@@ -834,6 +930,7 @@ impl Model for HybridVehicle {
             ),
             drag_film: drag_law.film_factor(),
             thermal_params,
+            tyre_params,
             drag_law,
             drag_pairs,
             one_way_capacity,
@@ -875,15 +972,21 @@ impl Model for HybridVehicle {
         let mut locked = vec![false; nf];
         model.transmission.initially_locked(&mut locked);
         locked[e.k0] = model.k0.capacity(&model.k0_params) > 0.0;
+        if let Some(g) = e.grip {
+            locked[g] = true;
+        }
         let mut guess = vec![0.0; n];
         let mut weights = vec![1e-6; n];
-        guess[b.wheel] = values.real(vars::vehicle::SPEED_START) / model.vehicle.wheel_radius;
+        let w_start = values.real(vars::vehicle::SPEED_START) / model.vehicle.wheel_radius;
+        guess[b.wheel] = w_start;
+        guess[b.vehicle] = w_start;
         weights[b.ring] = 1e-3;
         // With K0 open the engine side can stand still whatever the vehicle does.
-        let pinned: &[usize] = if locked[e.k0] {
-            &[b.wheel]
-        } else {
-            &[b.wheel, b.ring]
+        let pinned: &[usize] = match (locked[e.k0], b.vehicle == b.wheel) {
+            (true, true) => &[b.wheel],
+            (false, true) => &[b.wheel, b.ring],
+            (true, false) => &[b.wheel, b.vehicle],
+            (false, false) => &[b.wheel, b.vehicle, b.ring],
         };
         model.state.omega =
             operators::consistent_speeds(&model.net, &locked, &guess, &weights, pinned);

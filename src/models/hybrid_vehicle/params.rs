@@ -7,6 +7,7 @@ use crate::components::engine_thermal::ThermalParams;
 use crate::components::ice::IceParams;
 use crate::components::motor_generator::MgParams;
 use crate::components::table::Table1D;
+use crate::components::tyre::TyreParams;
 use crate::variables::Values;
 
 /// Vehicle, final drive and brake constants.
@@ -21,6 +22,8 @@ pub struct VehicleParams {
     pub final_drive_ratio: f64,
     pub final_drive_efficiency: f64,
     pub max_brake_torque: f64,
+    /// Inertia of the wheels on the driven axle (the rest turn with the vehicle body).
+    pub driven_wheel_inertia: f64,
 }
 
 pub const GRAVITY: f64 = 9.80665;
@@ -48,6 +51,12 @@ pub fn vehicle(values: &Values) -> Result<VehicleParams, String> {
         final_drive_ratio: values.real(vars::final_drive::RATIO),
         final_drive_efficiency: values.real(vars::final_drive::EFFICIENCY),
         max_brake_torque: values.real(vars::brake::MAX_TORQUE),
+        driven_wheel_inertia: values.real(vars::vehicle::WHEEL_INERTIA)
+            * f64::from(
+                values
+                    .integer(vars::vehicle::DRIVEN_WHEEL_COUNT)
+                    .min(values.integer(vars::vehicle::WHEEL_COUNT)),
+            ),
     })
 }
 
@@ -97,6 +106,19 @@ pub fn mg(values: &Values) -> MgParams {
         friction_loss: values.real(v::FRICTION_LOSS_COEFFICIENT),
         inverter_linear_loss: values.real(v::inverter::LINEAR_LOSS_COEFFICIENT),
         inverter_quadratic_loss: values.real(v::inverter::QUADRATIC_LOSS_COEFFICIENT),
+    }
+}
+
+pub fn tyre(values: &Values) -> TyreParams {
+    TyreParams {
+        friction: values.real(vars::road::FRICTION_COEFFICIENT),
+        sliding_ratio: values.real(vars::tyre::SLIDING_FRICTION_RATIO),
+        slip_stiffness: values.real(vars::tyre::SLIP_STIFFNESS_COEFFICIENT),
+        relaxation_length: values.real(vars::tyre::RELAXATION_LENGTH),
+        damping: values.real(vars::tyre::DAMPING),
+        load_share: values.real(vars::vehicle::DRIVEN_AXLE_LOAD_SHARE),
+        cg_height: values.real(vars::vehicle::CG_HEIGHT),
+        wheelbase: values.real(vars::vehicle::WHEELBASE),
     }
 }
 
