@@ -65,7 +65,13 @@ impl DragLaw {
         if w <= wc {
             c * film * slip
         } else {
-            c * film * wc * slip.signum() * (wc / w).powf(self.decay_exponent)
+            let fall = wc / w;
+            let fall = if self.decay_exponent == 1.0 {
+                fall
+            } else {
+                fall.powf(self.decay_exponent)
+            };
+            c * film * wc * slip.signum() * fall
         }
     }
 }

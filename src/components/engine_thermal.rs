@@ -72,13 +72,12 @@ impl ThermalParams {
         if self.friction_exponent == 0.0 {
             return 1.0;
         }
-        viscosity_ratio(
-            self.vogel_b,
-            self.vogel_c,
-            temperature,
-            self.reference_temperature,
-        )
-        .powf(self.friction_exponent)
+        // (ν/ν_ref)^n = exp(n·B·(1/(T − C) − 1/(T_ref − C))): one exp, no powf.
+        let t = temperature.max(self.vogel_c + 20.0);
+        (self.friction_exponent
+            * self.vogel_b
+            * (1.0 / (t - self.vogel_c) - 1.0 / (self.reference_temperature - self.vogel_c)))
+            .exp()
     }
 
     /// Total conductance to ambient at T [W/K].
