@@ -1652,8 +1652,8 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- 376 -->
-    <ScalarVariable name="ice.oneWayClutch.torqueCapacity" valueReference="457" description="Torque a one-way clutch (freewheel) between the DMF secondary (ring of the input planetary set) and the housing holds against backward rotation; it overruns freely forwards. 0: no one-way clutch (the engine side may turn backwards)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="10000.0" start="1000.0"/>
+    <ScalarVariable name="ice.oneWayClutch.torqueCapacity" valueReference="457" description="Torque a one-way clutch (freewheel) between the DMF secondary (ring of the input planetary set) and the housing holds against backward rotation; it overruns freely forwards (about 1000 N.m for this layout). 0 (default): no one-way clutch, the engine side may turn backwards" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 377 -->
     <ScalarVariable name="drag.oilTemperature" valueReference="458" description="Transmission fluid temperature for the drag of the open wet clutches (K0 and the five shift elements)" causality="parameter" variability="fixed" initial="exact">

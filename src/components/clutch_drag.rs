@@ -69,7 +69,7 @@ impl DragLaw {
             let fall = if self.decay_exponent == 1.0 {
                 fall
             } else {
-                fall.powf(self.decay_exponent)
+                libm::pow(fall, self.decay_exponent)
             };
             c * film * wc * slip.signum() * fall
         }

@@ -43,7 +43,7 @@ pub struct ThermalParams {
 pub fn viscosity_ratio(b: f64, c: f64, temperature: f64, reference: f64) -> f64 {
     // Kept a little above the Vogel pole, where the equation stops meaning anything.
     let t = temperature.max(c + 20.0);
-    (b * (1.0 / (t - c) - 1.0 / (reference - c))).exp()
+    libm::exp(b * (1.0 / (t - c) - 1.0 / (reference - c)))
 }
 
 impl ThermalParams {
@@ -74,10 +74,11 @@ impl ThermalParams {
         }
         // (ν/ν_ref)^n = exp(n·B·(1/(T − C) − 1/(T_ref − C))): one exp, no powf.
         let t = temperature.max(self.vogel_c + 20.0);
-        (self.friction_exponent
-            * self.vogel_b
-            * (1.0 / (t - self.vogel_c) - 1.0 / (self.reference_temperature - self.vogel_c)))
-            .exp()
+        libm::exp(
+            self.friction_exponent
+                * self.vogel_b
+                * (1.0 / (t - self.vogel_c) - 1.0 / (self.reference_temperature - self.vogel_c)),
+        )
     }
 
     /// Total conductance to ambient at T [W/K].
@@ -110,7 +111,7 @@ impl EngineThermal {
             return;
         }
         let equilibrium = p.ambient_temperature + heat / k;
-        let decay = (-k * h / p.capacity).exp();
+        let decay = libm::exp(-k * h / p.capacity);
         self.temperature = equilibrium + (self.temperature - equilibrium) * decay;
     }
 }

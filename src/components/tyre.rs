@@ -72,7 +72,7 @@ impl TyreParams {
         if lambda < 1e-9 {
             return integrated;
         }
-        let d = (-lambda).exp();
+        let d = libm::exp(-lambda);
         d * before + (integrated - before) * (1.0 - d) / lambda
     }
 }

@@ -21,6 +21,8 @@ from test_hybrid_support import (  # noqa: F401 (fixtures)
 )
 
 H = 0.1
+#: One-way clutch capacity for the tests that fit it (the default, 0, fits none).
+OWC = 1000.0
 
 
 def test_engine_cools_to_ambient_with_the_closed_form_time_constant(make_hybrid, hybrid_md):
@@ -74,8 +76,8 @@ def test_one_way_clutch_holds_the_engine_side_in_an_electric_launch(make_hybrid,
     more than twice as fast."""
     p = parameter_values(hybrid_md)
     z = input_pgs_ratio(p)
-    free = electric_launch(make_hybrid, "no-owc", {"ice.oneWayClutch.torqueCapacity": 0.0})
-    held = electric_launch(make_hybrid, "owc", {})
+    free = electric_launch(make_hybrid, "no-owc", {})
+    held = electric_launch(make_hybrid, "owc", {"ice.oneWayClutch.torqueCapacity": OWC})
     assert free["iceSpeed"].min() < -50.0, f"expected the engine to turn backwards: {free['iceSpeed'].min()}"
     assert held["iceSpeed"].min() > -1e-3, f"engine turned backwards to {held['iceSpeed'].min()} rad/s"
     w_mg, w_c = held["mgSpeed"][-1], held["gearboxInputSpeed"][-1]
@@ -99,7 +101,8 @@ def test_inverter_losses_at_a_map_point(make_hybrid, hybrid_md):
     energy.inverterLoss grows at k_sw |T| + k_c T^2)."""
     # The carrier held and the ring held: the sun is locked too. Use neutral instead: the
     # carrier turns freely with the gearbox input side; the MG accelerates the free inertias.
-    values = {"iceOn": False, "k0SolenoidCurrent": 0.0, "neutral": True, "mgTorqueRequest": 20.0}
+    values = {"iceOn": False, "k0SolenoidCurrent": 0.0, "neutral": True, "mgTorqueRequest": 20.0,
+              "ice.oneWayClutch.torqueCapacity": OWC}
     p = parameter_values(hybrid_md, values)
     inst = make_hybrid("inverter", values=values)
     loop = HybridLoop(inst)
@@ -125,7 +128,8 @@ def test_inverter_losses_at_a_map_point(make_hybrid, hybrid_md):
 def test_drag_energy_is_part_of_the_gear_loss(make_hybrid):
     """energy.clutchDrag (the open wet clutches' drag) is a part of energy.gearLoss; with the
     drag law linear (criticalSlipSpeed above any slip) it is the linear drag's work."""
-    values = {"iceOn": False, "k0SolenoidCurrent": 0.0, "gearDemand": 1, "mgTorqueRequest": 100.0}
+    values = {"iceOn": False, "k0SolenoidCurrent": 0.0, "gearDemand": 1, "mgTorqueRequest": 100.0,
+              "ice.oneWayClutch.torqueCapacity": OWC}
     r = HybridLoop(make_hybrid("drag", values=values))
     r.run(3.0, H)
     last = r.last
@@ -150,7 +154,7 @@ def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md):
     (1.007177 - 0.249 0.68/2.9) = 1.07403/0.94879 = 1.13199 m/s^2 (aerodynamic drag at
     these speeds, below 0.05 % of the force, is left out of the closed form and of the
     tolerance)."""
-    values = {"tyre.rigid": False, "road.frictionCoefficient": 0.3, "iceOn": False,
+    values = {"tyre.rigid": False, "road.frictionCoefficient": 0.3, "iceOn": False, "ice.oneWayClutch.torqueCapacity": OWC,
               "k0SolenoidCurrent": 0.0, "gearDemand": 1, "mgTorqueRequest": 240.0, "brakeTorqueRequest": 0.0}
     p = parameter_values(hybrid_md, values)
     inst = make_hybrid("traction", values=values)
