@@ -126,6 +126,18 @@
     <Unit name="m/s1.75">
       <!-- m·s^-1.75, the unit of a vibration dose value: FMI base-unit exponents are integers, so it has no BaseUnit -->
     </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="J/K">
+      <BaseUnit kg="1" m="2" s="-2" K="-1"/>
+    </Unit>
+    <Unit name="W/K">
+      <BaseUnit kg="1" m="2" s="-3" K="-1"/>
+    </Unit>
+    <Unit name="W/(N.m)">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
 
   <LogCategories>
@@ -1571,37 +1583,197 @@
     <ScalarVariable name="shiftCount" valueReference="358" description="Number of completed shifts" causality="output" variability="discrete" initial="calculated">
       <Integer />
     </ScalarVariable>
-    <!-- 400 -->
+    <!-- 359 -->
     <ScalarVariable name="gearbox.shift.inertiaPhaseTime" valueReference="400" description="Inertia phase: duration of the target trajectory of the input speed, a smooth step from the old to the new synchronous speed that the speed controller tracks (must be shorter than shift.inertiaPhaseTimeout) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.02" max="5.0" start="0.25"/>
     </ScalarVariable>
-    <!-- 401 -->
+    <!-- 360 -->
     <ScalarVariable name="gearbox.shift.slipControlGain" valueReference="401" description="Inertia and torque phases: proportional gain of the speed controller, input torque transmitted by the controlling element per rad/s of speed error (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000.0" start="5.0"/>
     </ScalarVariable>
-    <!-- 402 -->
+    <!-- 361 -->
     <ScalarVariable name="gearbox.shift.slipControlIntegralGain" valueReference="402" description="Inertia and torque phases: integral gain of the speed controller, input torque per rad of integrated speed error (the integral stops while the output saturates) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m/rad" min="0.0" max="100000.0" start="50.0"/>
     </ScalarVariable>
-    <!-- 403 -->
+    <!-- 362 -->
     <ScalarVariable name="gearbox.shift.syncSlipOffset" valueReference="403" description="Power-on downshifts: input speed above the new synchronous speed at which the off-going element holds the input while the oncoming element takes over (it then pulls the input to synchronous and locks) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0.0" max="50.0" start="5.0"/>
     </ScalarVariable>
-    <!-- 404 -->
+    <!-- 363 -->
     <ScalarVariable name="gearbox.shift.fillDetectionPressure" valueReference="404" description="Fill phase: chamber pressure of the oncoming element that marks its piston on the plates (the fill is over; checked after the fill pulse, shift.fillHoldTime bounds the wait) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0.0" max="2000000.0" start="130000.0"/>
     </ScalarVariable>
-    <!-- 405 -->
+    <!-- 364 -->
     <ScalarVariable name="gearbox.shift.slipControlLookAhead" valueReference="405" description="Inertia and torque phases: look-ahead of the speed controller, which acts on the measured input speed plus this time its measured acceleration (makes up for the lag of valve and piston) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.0" max="0.5" start="0.05"/>
     </ScalarVariable>
-    <!-- 406 -->
+    <!-- 365 -->
     <ScalarVariable name="gearbox.shift.downshiftTorquePhaseTime" valueReference="406" description="Power-on downshifts: time over which the oncoming capacity ramps to its share of the load once the input is synchronous (the off-going element, speed-controlled, lets go of what the oncoming one takes) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.001" max="5.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 407 -->
+    <!-- 366 -->
     <ScalarVariable name="gearbox.shift.pullTorque" valueReference="407" description="Inertia phase: largest input torque the speed controller lets the oncoming element pull the input with (upshifts and coast downshifts), and the help it may give on power-on downshifts at light load (a larger value: quicker shifts, a deeper torque hole) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m" min="0.0" max="2000.0" start="120.0"/>
+    </ScalarVariable>
+    <!-- 367 -->
+    <ScalarVariable name="engine.initialCoolantTemperature" valueReference="440" description="Engine coolant and oil temperature at the start (363.15 K = 90 C: fully warm, the friction of the fuel map; 296.15 K for a WLTP or FTP-75 cold start)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="220.0" max="420.0" start="363.15"/>
+    </ScalarVariable>
+    <!-- 368 -->
+    <ScalarVariable name="ambient.temperature" valueReference="441" description="Ambient air temperature the engine cools to (296.15 K = 23 C, the WLTP test cell)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="220.0" max="330.0" start="296.15"/>
+    </ScalarVariable>
+    <!-- 369 -->
+    <ScalarVariable name="engine.thermalCapacity" valueReference="442" description="Heat capacity of the lumped engine thermal mass: coolant (about 7 l), oil (about 5 l) and the metal that warms with them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J/K" min="1000.0" max="1000000.0" start="40000.0"/>
+    </ScalarVariable>
+    <!-- 370 -->
+    <ScalarVariable name="engine.heatFraction" valueReference="443" description="Share of the fuel power that heats coolant and oil (Heywood 1988, ch. 12: about a quarter to a third at part load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 371 -->
+    <ScalarVariable name="engine.ambientConductance" valueReference="444" description="Heat loss of the engine to ambient with the thermostat closed, per kelvin above ambient (cool-down time constant thermalCapacity/ambientConductance = 44 min)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/K" min="0.0" max="10000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- 372 -->
+    <ScalarVariable name="engine.radiatorConductance" valueReference="445" description="Radiator heat rejection per kelvin above ambient with the thermostat fully open" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/K" min="0.0" max="100000.0" start="800.0"/>
+    </ScalarVariable>
+    <!-- 373 -->
+    <ScalarVariable name="engine.thermostatTemperature" valueReference="446" description="Coolant temperature at which the thermostat starts to open (88 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="250.0" max="420.0" start="361.15"/>
+    </ScalarVariable>
+    <!-- 374 -->
+    <ScalarVariable name="engine.thermostatBand" valueReference="447" description="Temperature rise over which the thermostat opens fully" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0.0" max="50.0" start="12.0"/>
+    </ScalarVariable>
+    <!-- 375 -->
+    <ScalarVariable name="engine.frictionReferenceTemperature" valueReference="448" description="Oil temperature at which the engine friction is the warm friction of the fuel map (ice.frictionTorque, ice.viscousFriction, ice.fmep.*)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="250.0" max="420.0" start="363.15"/>
+    </ScalarVariable>
+    <!-- 376 -->
+    <ScalarVariable name="engine.frictionViscosityExponent" valueReference="449" description="Exponent n of the friction factor (oil viscosity / viscosity at the reference temperature)^n; 0 makes the friction independent of temperature (the warm engine throughout). 0.3: twice the warm friction at 23 C" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 377 -->
+    <ScalarVariable name="engine.oil.vogelB" valueReference="450" description="Vogel constant B of the engine oil viscosity, ln(nu) = ln(A) + B/(T - C) (SAE 5W-30: 62 cSt at 40 C, 10.5 cSt at 100 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="100.0" max="5000.0" start="1195.0"/>
+    </ScalarVariable>
+    <!-- 378 -->
+    <ScalarVariable name="engine.oil.vogelC" valueReference="451" description="Vogel constant C of the engine oil viscosity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0.0" max="250.0" start="140.0"/>
+    </ScalarVariable>
+    <!-- 379 -->
+    <ScalarVariable name="engine.coolantTemperature" valueReference="452" description="Lumped engine coolant and oil temperature" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- 380 -->
+    <ScalarVariable name="engine.frictionFactor" valueReference="453" description="Engine friction over its warm value, from the oil viscosity at engine.coolantTemperature (1 when warm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 381 -->
+    <ScalarVariable name="mg.inverter.linearLossCoefficient" valueReference="454" description="Inverter losses growing with the phase current (switching, device threshold voltage): P = k*|T| (1.44 kW at 240 N.m; 0 removes them)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(N.m)" min="0.0" max="1000.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- 382 -->
+    <ScalarVariable name="mg.inverter.quadraticLossCoefficient" valueReference="455" description="Inverter conduction losses in the devices' on-resistance: P = k*T^2 (0.58 kW at 240 N.m; 0 removes them)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(N.m)2" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 383 -->
+    <ScalarVariable name="energy.inverterLoss" valueReference="456" description="Inverter losses since the start (part of energy.mgLoss)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 384 -->
+    <ScalarVariable name="ice.oneWayClutch.torqueCapacity" valueReference="457" description="Torque a one-way clutch (freewheel) between the DMF secondary (ring of the input planetary set) and the housing holds against backward rotation; it overruns freely forwards (about 1000 N.m for this layout). 0 (default): no one-way clutch, the engine side may turn backwards" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 385 -->
+    <ScalarVariable name="drag.oilTemperature" valueReference="458" description="Transmission fluid temperature for the drag of the open wet clutches (K0 and the five shift elements)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="240.0" max="420.0" start="353.15"/>
+    </ScalarVariable>
+    <!-- 386 -->
+    <ScalarVariable name="drag.referenceTemperature" valueReference="459" description="Fluid temperature at which the drag coefficients (k0.dragCoefficient, gearbox.X.dragCoefficient) are given (80 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="240.0" max="420.0" start="353.15"/>
+    </ScalarVariable>
+    <!-- 387 -->
+    <ScalarVariable name="drag.oil.vogelB" valueReference="460" description="Vogel constant B of the transmission fluid viscosity, ln(nu) = ln(A) + B/(T - C) (ATF: 29.5 cSt at 40 C, 6.0 cSt at 100 C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="100.0" max="5000.0" start="1072.0"/>
+    </ScalarVariable>
+    <!-- 388 -->
+    <ScalarVariable name="drag.oil.vogelC" valueReference="461" description="Vogel constant C of the transmission fluid viscosity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0.0" max="220.0" start="140.0"/>
+    </ScalarVariable>
+    <!-- 389 -->
+    <ScalarVariable name="drag.clearance" valueReference="462" description="Clearance per friction surface of an open wet clutch; the film drag is inverse to it (Newtonian shear)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-06" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+    <!-- 390 -->
+    <ScalarVariable name="drag.referenceClearance" valueReference="463" description="Clearance per friction surface at which the drag coefficients are given" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-06" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+    <!-- 391 -->
+    <ScalarVariable name="drag.criticalSlipSpeed" valueReference="464" description="Slip speed above which the oil film of an open wet clutch breaks up and its drag falls (1430 rpm; 1e6 keeps the drag linear in the slip, the former law)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1.0" max="1000000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 392 -->
+    <ScalarVariable name="drag.decayExponent" valueReference="465" description="Exponent m of the fall of the drag torque above the critical slip speed, T = T_peak (criticalSlipSpeed/slip)^m (1: constant drag power)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="3.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 393 -->
+    <ScalarVariable name="energy.clutchDrag" valueReference="466" description="Drag of the open wet clutches (K0 and the five shift elements) since the start (part of energy.gearLoss)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 394 -->
+    <ScalarVariable name="energy.tyreLoss" valueReference="467" description="Longitudinal slip losses of the driven tyres since the start (sliding, and the relaxation of the tread deflection)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 395 -->
+    <ScalarVariable name="tyreSlip" valueReference="468" description="Longitudinal slip of the driven tyres, (wheel speed * radius - vehicle speed) / max(|vehicle speed|, 0.5 m/s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 396 -->
+    <ScalarVariable name="tyreForce" valueReference="469" description="Longitudinal force of the driven tyres on the vehicle (positive driving)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 397 -->
+    <ScalarVariable name="road.frictionCoefficient" valueReference="470" description="Peak tyre-road friction coefficient (dry asphalt 0.8-0.9, wet 0.5-0.7, snow 0.2, ice 0.1: Wong, Theory of Ground Vehicles, table 1.3); the driven axle transmits at most this times its normal load" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="1.5" start="0.9"/>
+    </ScalarVariable>
+    <!-- 398 -->
+    <ScalarVariable name="tyre.slidingFrictionRatio" valueReference="471" description="Sliding over peak friction coefficient (dry asphalt 0.75/0.9): a spinning or locked tyre transmits this share of the peak force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1.0" start="0.83"/>
+    </ScalarVariable>
+    <!-- 399 -->
+    <ScalarVariable name="tyre.slipStiffnessCoefficient" valueReference="472" description="Longitudinal slip stiffness of the driven axle per normal load at its static load, C_kappa / F_z (passenger-car tyres 15-20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.0" max="100.0" start="16.0"/>
+    </ScalarVariable>
+    <!-- 400 -->
+    <ScalarVariable name="tyre.relaxationLength" valueReference="473" description="Longitudinal relaxation length sigma = C_kappa / C_x (slip stiffness over carcass stiffness): the tread deflection follows the slip over this distance rolled" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="2.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 401 -->
+    <ScalarVariable name="tyre.damping" valueReference="474" description="Damping of the tyre's tread deflection at the wheel (low-speed damping of the wheel's oscillation on the tyre compliance)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" max="10000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 402 -->
+    <ScalarVariable name="tyre.rigid" valueReference="475" description="true (default): rigid tyres without slip or friction limit (wheels and vehicle one body); false: longitudinal slip with the road friction limit (road.frictionCoefficient, tyre.*). Default rigid until the explicit mesh-loss torques handle the drivetrain's oscillation on the tyre compliance at standstill (see the HybridVehicle documentation)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 403 -->
+    <ScalarVariable name="vehicle.drivenAxleLoadShare" valueReference="476" description="Share of the vehicle weight on the driven (rear) axle at rest on the level" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="0.9" start="0.48"/>
+    </ScalarVariable>
+    <!-- 404 -->
+    <ScalarVariable name="vehicle.cgHeight" valueReference="477" description="Height of the centre of gravity (load transfer to the driven rear axle: m a h / L)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="2.0" start="0.68"/>
+    </ScalarVariable>
+    <!-- 405 -->
+    <ScalarVariable name="vehicle.wheelbase" valueReference="478" description="Wheelbase L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1.0" max="6.0" start="2.9"/>
+    </ScalarVariable>
+    <!-- 406 -->
+    <ScalarVariable name="vehicle.drivenWheelCount" valueReference="479" description="Wheels on the driven axle (their inertia turns with the drivetrain; the others with the vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10" start="2"/>
     </ScalarVariable>
   </ModelVariables>
 
@@ -1670,6 +1842,13 @@
       <Unknown index="356" dependencies=""/>
       <Unknown index="357" dependencies=""/>
       <Unknown index="358" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="289" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 359 360 361 362 363 364 365 366"/>
@@ -1735,6 +1914,13 @@
       <Unknown index="356" dependencies=""/>
       <Unknown index="357" dependencies=""/>
       <Unknown index="358" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -2,6 +2,8 @@
 
 pub mod battery;
 pub mod clutch_actuator;
+pub mod clutch_drag;
+pub mod engine_thermal;
 pub mod ice;
 pub mod iso2631;
 pub mod lepelletier;
@@ -11,5 +13,6 @@ pub mod shift_control;
 pub mod shift_monitor;
 pub mod table;
 pub mod transmission;
+pub mod tyre;
 pub mod valve;
 pub mod wet_clutch;

@@ -18,11 +18,14 @@ mod params;
 mod variables;
 
 use crate::components::battery::{Battery, BatteryParams};
+use crate::components::clutch_drag::DragLaw;
+use crate::components::engine_thermal::{EngineThermal, ThermalParams};
 use crate::components::ice::{Ice, IceEvent, IceParams};
 use crate::components::lepelletier::Gear;
 use crate::components::mesh_loss::mesh_loss_torque;
 use crate::components::motor_generator::MgParams;
 use crate::components::transmission::Transmission;
+use crate::components::tyre::TyreParams;
 use crate::components::wet_clutch::{WetClutch, WetClutchParams};
 use crate::mechanics::{
     operators, solver, FrictionMode, Network, NetworkState, Node, StepInputs, StepResult, Workspace,
@@ -44,7 +47,12 @@ struct Bodies {
     mg: usize,
     carrier: usize,
     gearbox_output: usize,
+    /// The driven wheels (with rigid tyres also the vehicle: then `vehicle` is this body).
     wheel: usize,
+    /// The vehicle mass and the undriven wheels, at the wheel radius.
+    vehicle: usize,
+    /// The contact patch of the driven tyres (between grip and tread deflection).
+    patch: Option<usize>,
 }
 
 /// Indices of the network elements the model drives or reads.
@@ -60,6 +68,20 @@ struct Elements {
     final_drive_row: usize,
     input_pgs_loss: usize,
     final_drive_loss: usize,
+    /// The one-way clutch between the ring (DMF secondary) and the housing, if fitted.
+    one_way_clutch: Option<usize>,
+    /// Tyre grip limit (wheel to patch) and tread deflection (patch to vehicle), unless rigid.
+    grip: Option<usize>,
+    tyre: Option<usize>,
+}
+
+/// The nonlinear part of an open wet clutch's drag: the network's linear drag coupling (c·Δω,
+/// implicit) plus a torque pair carrying the rest of the drag law (explicit).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct DragPair {
+    coupling: usize,
+    pair: usize,
+    coefficient: f64,
 }
 
 /// Energy accounts since the start [J].
@@ -77,6 +99,9 @@ struct Energies {
     clutch_loss: f64,
     gear_loss: f64,
     dmf_loss: f64,
+    inverter_loss: f64,
+    clutch_drag: f64,
+    tyre_loss: f64,
     initial_stored: f64,
 }
 
@@ -89,7 +114,15 @@ pub struct HybridVehicle {
     k0_params: WetClutchParams,
     input_pgs_efficiency: f64,
     z_input: f64,
+    thermal_params: ThermalParams,
+    tyre_params: TyreParams,
+    drag_law: DragLaw,
+    /// Viscosity and clearance factor of the drag law (constant: fixed parameters).
+    drag_film: f64,
+    drag_pairs: Vec<DragPair>,
+    one_way_capacity: f64,
     ice: Ice,
+    thermal: EngineThermal,
     battery: Battery,
     k0: WetClutch,
     transmission: Transmission,
@@ -153,6 +186,13 @@ fn commanded_currents(values: &Values) -> [f64; 5] {
     ]
 }
 
+fn node_speed(omega: &[f64], n: Node) -> f64 {
+    match n {
+        Node::Body(i) => omega[i],
+        _ => 0.0,
+    }
+}
+
 fn body(n: Node) -> usize {
     match n {
         Node::Body(i) => i,
@@ -173,7 +213,19 @@ impl HybridVehicle {
     }
 
     fn vehicle_speed(&self) -> f64 {
-        self.state.omega[self.b.wheel] * self.vehicle.wheel_radius
+        self.state.omega[self.b.vehicle] * self.vehicle.wheel_radius
+    }
+
+    /// Normal load of the driven axle now (the load transfer from the last step's
+    /// acceleration).
+    fn driven_axle_load(&self, grade: f64) -> f64 {
+        let a = self
+            .result
+            .acceleration
+            .get(self.b.vehicle)
+            .map_or(0.0, |x| x * self.vehicle.wheel_radius);
+        self.tyre_params
+            .normal_load(self.vehicle.mass, GRAVITY, grade, a)
     }
 
     /// Sets the capacities, external torques and pair torques of the coming network step.
@@ -187,23 +239,48 @@ impl HybridVehicle {
         let k0_cap = self.k0.capacity(&self.k0_params);
         self.capacity[self.e.k0] = k0_cap;
         self.static_capacity[self.e.k0] = self.k0.static_capacity(&self.k0_params);
-        self.capacity[self.e.ice_friction] = self.ice_params.friction_torque;
-        self.static_capacity[self.e.ice_friction] = self.ice_params.friction_torque;
+        // Engine friction, raised while cold: f·T0 here and (f − 1)·c1·|ω| on top of the
+        // network's warm viscous damper c1, so that the engine feels f·(T0 + c1·ω).
+        let f = self.ice.friction_factor;
+        let ice_friction = f * self.ice_params.friction_torque
+            + (f - 1.0) * self.ice_params.viscous_friction * w[self.b.engine].abs();
+        self.capacity[self.e.ice_friction] = ice_friction;
+        self.static_capacity[self.e.ice_friction] = ice_friction;
+        // One-way clutch: holds the ring against turning backwards (and stops it if it does),
+        // overruns freely forwards. While locked it keeps holding as long as it pushed the
+        // ring forwards in the last step; a forward drive frees it (one step later).
+        if let Some(o) = self.e.one_way_clutch {
+            // (Locked, the ring's speed is round-off: only the torque tells the direction.)
+            let engaged = if self.state.mode[o] == FrictionMode::Locked {
+                self.result.friction_torque.get(o).is_some_and(|t| *t < 0.0)
+            } else {
+                w[self.b.ring] < 0.0
+            };
+            let c = if engaged { self.one_way_capacity } else { 0.0 };
+            self.capacity[o] = c;
+            self.static_capacity[o] = c;
+        }
         self.capacity[self.e.brake] = self.brake_torque;
         self.static_capacity[self.e.brake] = self.brake_torque;
         let rolling = v.mass * GRAVITY * v.rolling_resistance * grade.cos() * v.wheel_radius;
         self.capacity[self.e.rolling] = rolling;
         self.static_capacity[self.e.rolling] = rolling;
+        if let Some(g) = self.e.grip {
+            let load = self.driven_axle_load(grade);
+            let (peak, sliding) = self.tyre_params.capacities(load, self.vehicle.wheel_radius);
+            self.capacity[g] = sliding;
+            self.static_capacity[g] = peak;
+        }
         // External torques (speed-dependent ones taken at the start of the step).
         self.torque.iter_mut().for_each(|t| *t = 0.0);
         self.torque[self.b.engine] = self
             .ice
             .indicated_torque(&self.ice_params, w[self.b.engine]);
         self.torque[self.b.mg] = self.mg_torque;
-        let speed = w[self.b.wheel] * v.wheel_radius;
+        let speed = w[self.b.vehicle] * v.wheel_radius;
         let aero = 0.5 * v.air_density * v.drag_area * speed * speed.abs();
         let climbing = v.mass * GRAVITY * grade.sin();
-        self.torque[self.b.wheel] = -(aero + climbing) * v.wheel_radius;
+        self.torque[self.b.vehicle] = -(aero + climbing) * v.wheel_radius;
         // Mesh losses: transmission, input planetary set, final drive (from the last reactions).
         self.pair_torque[..3].copy_from_slice(&self.transmission.loss_torque);
         let pgs_reaction = self.reaction(self.e.input_pgs_row);
@@ -218,6 +295,13 @@ impl HybridVehicle {
         let t_output = final_drive_reaction / v.final_drive_ratio;
         self.pair_torque[self.e.final_drive_loss] =
             mesh_loss_torque(v.final_drive_efficiency, t_output, w[self.b.gearbox_output]);
+        // Open wet clutches: the drag law beyond the linear drag the network applies.
+        for d in &self.drag_pairs {
+            let cp = &self.net.couplings[d.coupling];
+            let slip = node_speed(w, cp.a) - node_speed(w, cp.b);
+            self.pair_torque[d.pair] =
+                self.drag_law.torque(d.coefficient, self.drag_film, slip) - d.coefficient * slip;
+        }
     }
 
     /// Reaction of a permanent constraint in the last step (zero before the first).
@@ -307,8 +391,11 @@ impl HybridVehicle {
         let mut omega0 = std::mem::take(&mut self.omega0);
         omega0.clear();
         omega0.extend_from_slice(&self.state.omega);
-        // Engine.
+        // Engine, with the friction of its present temperature.
         let w_eng = omega0[self.b.engine];
+        self.ice.friction_factor = self
+            .thermal_params
+            .friction_factor(self.thermal.temperature);
         let event = self.ice.step(
             &self.ice_params,
             values.boolean(vars::ICE_ON),
@@ -335,13 +422,12 @@ impl HybridVehicle {
         }
         self.watch_unfired_engine(values.boolean(vars::ICE_ON), w_eng, t_end, h, log);
         // Motor-generator within its own and the battery's limits.
-        let w_mg = omega0[self.b.mg];
         let (p_dis, p_chg) = self.battery_params.power_limits(self.battery.soc, h);
         // The auxiliary load follows the battery: shed as far as the battery cannot supply it.
         self.aux_power = self.battery_params.auxiliary_power.min(p_dis);
         self.check_soc_window(p_dis, p_chg, t_end, log);
         self.mg_range = self.mg_params.torque_range(
-            w_mg,
+            omega0[self.b.mg],
             (p_dis - self.aux_power).max(0.0),
             p_chg + self.aux_power,
         );
@@ -391,6 +477,7 @@ impl HybridVehicle {
             static_capacity: &self.static_capacity,
             pair_torque: &self.pair_torque,
         };
+        let tread_before = self.e.tyre.map_or(0.0, |c| self.state.twist[c]);
         solver::step(
             &self.net,
             &mut self.state,
@@ -399,6 +486,23 @@ impl HybridVehicle {
             &mut self.ws,
             &mut self.result,
         );
+        // Tyre relaxation: the tread deflection relaxes as the tyre rolls (its spring energy
+        // given up is slip loss).
+        let mut tread_relaxed = 0.0;
+        if let Some(c) = self.e.tyre {
+            let integrated = self.state.twist[c];
+            let v_mean = 0.5
+                * (omega0[self.b.vehicle] + self.state.omega[self.b.vehicle])
+                * self.vehicle.wheel_radius;
+            let r = self.vehicle.wheel_radius;
+            let x = self
+                .tyre_params
+                .relax(tread_before * r, integrated * r, v_mean, h)
+                / r;
+            let k = self.net.couplings[c].stiffness;
+            tread_relaxed = 0.5 * k * (integrated * integrated - x * x);
+            self.state.twist[c] = x;
+        }
         if self.result.unresolved {
             log_warning!(
                 log,
@@ -416,7 +520,7 @@ impl HybridVehicle {
         let output_torque = self.output_torque();
         // The mean acceleration of the step, from the speed change: it is what the integrated
         // speed shows (the same bits on every platform, as the speeds are).
-        let w = self.b.wheel;
+        let w = self.b.vehicle;
         let acceleration = (self.state.omega[w] - omega0[w]) / h * self.vehicle.wheel_radius;
         let gearbox_friction = self.transmission.after_network_step(
             &self.net,
@@ -431,6 +535,7 @@ impl HybridVehicle {
             log,
         );
         self.account(h, gearbox_friction, &omega0);
+        self.energies.tyre_loss += tread_relaxed;
         self.omega0 = omega0;
         self.modes_before = modes_before;
     }
@@ -454,13 +559,22 @@ impl HybridVehicle {
         en.ice_loss += fuel - indicated;
         self.fuel_mass_flow = fuel / self.ice_params.heating_value / h;
         self.fuel_mass += fuel / self.ice_params.heating_value;
-        en.ice_friction += r.friction_work[e.ice_friction] + r.coupling_work[e.ice_viscous];
+        let friction = r.friction_work[e.ice_friction] + r.coupling_work[e.ice_viscous];
+        en.ice_friction += friction;
+        // Warm-up: a share of the fuel heat while firing, the friction work while dragged.
+        let heat = if self.ice.running {
+            self.thermal_params.heat_fraction * fuel
+        } else {
+            friction
+        };
+        self.thermal.step(&self.thermal_params, heat / h, h);
         // Motor-generator and battery, at the mean speed of the step (exact with the work).
         let w_mean = 0.5 * (omega0[self.b.mg] + self.state.omega[self.b.mg]);
         let mechanical = r.external_work[self.b.mg];
         let loss = self.mg_params.loss(self.mg_torque, w_mean) * h;
         self.mg_electric_power = (mechanical + loss) / h;
         en.mg_loss += loss;
+        en.inverter_loss += self.mg_params.inverter_loss(self.mg_torque) * h;
         let aux = self.aux_power;
         let (chemical, resistive) =
             self.battery
@@ -469,9 +583,15 @@ impl HybridVehicle {
         en.battery_loss += resistive;
         en.auxiliary += aux * h;
         // Road, brakes, clutches, gears, DMF.
-        en.road += r.friction_work[e.rolling] - r.external_work[self.b.wheel];
+        en.road += r.friction_work[e.rolling] - r.external_work[self.b.vehicle];
+        if let (Some(g), Some(c)) = (e.grip, e.tyre) {
+            en.tyre_loss += r.friction_work[g] + r.coupling_damping[c];
+        }
         en.brake += r.friction_work[e.brake];
         en.clutch_loss += r.friction_work[e.k0] + gearbox_friction;
+        if let Some(o) = e.one_way_clutch {
+            en.clutch_loss += r.friction_work[o];
+        }
         let drag: f64 = self
             .net
             .frictions
@@ -480,8 +600,14 @@ impl HybridVehicle {
             .map(|c| r.coupling_work[c])
             .sum();
         en.gear_loss += drag - r.pair_work.iter().sum::<f64>();
+        en.clutch_drag += drag
+            - self
+                .drag_pairs
+                .iter()
+                .map(|d| r.pair_work[d.pair])
+                .sum::<f64>();
         en.dmf_loss += r.coupling_damping[e.dmf];
-        let v0 = omega0[self.b.wheel] * self.vehicle.wheel_radius;
+        let v0 = omega0[self.b.vehicle] * self.vehicle.wheel_radius;
         self.distance += 0.5 * (v0 + self.vehicle_speed()) * h;
     }
 
@@ -492,7 +618,7 @@ impl HybridVehicle {
         values.set_real(vars::VEHICLE_SPEED, self.vehicle_speed());
         values.set_real(
             vars::VEHICLE_ACCELERATION,
-            self.result.acceleration[b.wheel] * v.wheel_radius,
+            self.result.acceleration[b.vehicle] * v.wheel_radius,
         );
         values.set_real(vars::DISTANCE, self.distance);
         values.set_real(vars::WHEEL_SPEED, w[b.wheel]);
@@ -574,6 +700,22 @@ impl HybridVehicle {
         values.set_real(ev::CLUTCH_LOSS, en.clutch_loss);
         values.set_real(ev::GEAR_LOSS, en.gear_loss);
         values.set_real(ev::DMF_LOSS, dmf_loss);
+        values.set_real(ev::INVERTER_LOSS, en.inverter_loss);
+        values.set_real(ev::CLUTCH_DRAG, en.clutch_drag);
+        values.set_real(ev::TYRE_LOSS, en.tyre_loss);
+        let v_vehicle = w[b.vehicle] * v.wheel_radius;
+        values.set_real(
+            vars::TYRE_SLIP,
+            (w[b.wheel] * v.wheel_radius - v_vehicle) / v_vehicle.abs().max(0.5),
+        );
+        values.set_real(
+            vars::TYRE_FORCE,
+            self.e
+                .tyre
+                .map_or(0.0, |c| self.result.coupling_torque[c] / v.wheel_radius),
+        );
+        values.set_real(vars::engine::COOLANT_TEMPERATURE, self.thermal.temperature);
+        values.set_real(vars::engine::FRICTION_FACTOR, self.ice.friction_factor);
         values.set_real(ev::STORED, stored);
         let sinks = en.road
             + en.brake
@@ -584,7 +726,8 @@ impl HybridVehicle {
             + en.auxiliary
             + en.clutch_loss
             + en.gear_loss
-            + dmf_loss;
+            + dmf_loss
+            + en.tyre_loss;
         values.set_real(
             ev::BALANCE_ERROR,
             en.fuel + en.battery - sinks - (stored - en.initial_stored),
@@ -605,6 +748,15 @@ impl Model for HybridVehicle {
         same("mg_params", &self.mg_params, &r.mg_params)?;
         same("battery_params", &self.battery_params, &r.battery_params)?;
         same("k0_params", &self.k0_params, &r.k0_params)?;
+        same("thermal_params", &self.thermal_params, &r.thermal_params)?;
+        same("tyre_params", &self.tyre_params, &r.tyre_params)?;
+        same("drag_law", &self.drag_law, &r.drag_law)?;
+        same("drag_pairs", &self.drag_pairs, &r.drag_pairs)?;
+        same(
+            "one_way_capacity",
+            &self.one_way_capacity,
+            &r.one_way_capacity,
+        )?;
         same(
             "input_pgs_efficiency",
             &self.input_pgs_efficiency,
@@ -619,6 +771,13 @@ impl Model for HybridVehicle {
         self.k0.check_restored()?;
         within("battery.soc", self.battery.soc, 0.0, 1.0)?;
         within("soc_limit", f64::from(self.soc_limit), -1.0, 1.0)?;
+        within(
+            "engine temperature",
+            self.thermal.temperature,
+            150.0,
+            1000.0,
+        )?;
+        within("engine friction factor", self.ice.friction_factor, 0.0, 1e3)?;
         within("fuel_mass", self.fuel_mass, 0.0, f64::MAX)
     }
 
@@ -631,6 +790,11 @@ impl Model for HybridVehicle {
         let vehicle = params::vehicle(values)?;
         let ice_params = params::ice(values)?;
         let mg_params = params::mg(values);
+        let thermal_params = params::thermal(values)?;
+        let tyre_params = params::tyre(values);
+        let rigid_tyres = values.boolean(vars::tyre::RIGID);
+        let drag_law = params::drag_law(values)?;
+        let one_way_capacity = values.real(vars::ice::one_way_clutch::TORQUE_CAPACITY);
         let battery_params = params::battery(values)?;
         let k0_params = read_wet_clutch_params!(values, vars::k0, "k0.")?;
         let transmission_params = read_transmission_params!(values, vars::gearbox, "gearbox.")?;
@@ -650,7 +814,21 @@ impl Model for HybridVehicle {
         let mg = net.body(values.real(vars::mg::INERTIA));
         let carrier = net.body(values.real(vars::input_pgs::CARRIER_INERTIA));
         let gearbox_output = net.body(values.real(vars::final_drive::INERTIA));
-        let wheel = net.body(vehicle.wheel_body_inertia());
+        // Rigid tyres: the wheels and the vehicle are one body. Otherwise the driven wheels are
+        // a body of their own, on the vehicle through grip and tread deflection.
+        let (wheel, vehicle_body, patch) = if rigid_tyres {
+            let w = net.body(vehicle.wheel_body_inertia());
+            (w, w, None)
+        } else {
+            let r = vehicle.wheel_radius;
+            let w = net.body(vehicle.driven_wheel_inertia);
+            let body = net.body(
+                vehicle.mass * r * r + vehicle.wheel_inertia_total - vehicle.driven_wheel_inertia,
+            );
+            // The contact patch: a small inertia (1 % of the driven wheels') between the two.
+            let patch = net.body(0.01 * vehicle.driven_wheel_inertia);
+            (w, body, Some(patch))
+        };
         // The transmission first, so that its loss pairs are pairs 0..3.
         let transmission = Transmission::new(
             &mut net,
@@ -666,8 +844,10 @@ impl Model for HybridVehicle {
         net.gear(gearbox_output, wheel, 1.0 / vehicle.final_drive_ratio);
         let ice_friction = net.friction(engine, Node::Ground, 0.0);
         let k0 = net.friction(ring, mg, values.real(vars::k0::DRAG_COEFFICIENT));
-        let brake = net.friction(wheel, Node::Ground, 0.0);
-        let rolling = net.friction(wheel, Node::Ground, 0.0);
+        // Friction brakes and rolling resistance act on the vehicle body (the brakes of all four
+        // wheels; their slip is not modelled).
+        let brake = net.friction(vehicle_body, Node::Ground, 0.0);
+        let rolling = net.friction(vehicle_body, Node::Ground, 0.0);
         let dmf = net.coupling(
             engine,
             ring,
@@ -678,6 +858,34 @@ impl Model for HybridVehicle {
         let input_pgs_loss = net.torque_pair(carrier, mg);
         let final_drive_loss = net.torque_pair(Node::Ground, gearbox_output);
         debug_assert_eq!(input_pgs_loss, 3);
+        let one_way_clutch =
+            (one_way_capacity > 0.0).then(|| net.friction(ring, Node::Ground, 0.0));
+        let (grip, tyre) = match patch {
+            Some(patch) => {
+                let k = tyre_params.stiffness(vehicle.mass, GRAVITY, vehicle.wheel_radius);
+                (
+                    Some(net.friction(wheel, patch, 0.0)),
+                    Some(net.coupling(patch, vehicle_body, k, tyre_params.damping)),
+                )
+            }
+            None => (None, None),
+        };
+        let drag_couplings: Vec<usize> = net
+            .frictions
+            .iter()
+            .filter_map(|f| f.drag_coupling)
+            .collect();
+        let drag_pairs: Vec<DragPair> = drag_couplings
+            .into_iter()
+            .map(|c| {
+                let (a, b) = (net.couplings[c].a, net.couplings[c].b);
+                DragPair {
+                    coupling: c,
+                    pair: net.torque_pair(a, b),
+                    coefficient: net.couplings[c].damping,
+                }
+            })
+            .collect();
         let b = Bodies {
             engine: body(engine),
             ring: body(ring),
@@ -685,6 +893,8 @@ impl Model for HybridVehicle {
             carrier: body(carrier),
             gearbox_output: body(gearbox_output),
             wheel: body(wheel),
+            vehicle: body(vehicle_body),
+            patch: patch.map(body),
         };
         let e = Elements {
             ice_friction,
@@ -697,6 +907,9 @@ impl Model for HybridVehicle {
             final_drive_row,
             input_pgs_loss,
             final_drive_loss,
+            one_way_clutch,
+            grip,
+            tyre,
         };
         let k0_clutch = WetClutch::steady(&k0_params, values.real(vars::K0_SOLENOID_CURRENT));
         let battery = Battery::new(&battery_params, values.real(vars::battery::SOC_START));
@@ -711,7 +924,19 @@ impl Model for HybridVehicle {
             k0_params,
             input_pgs_efficiency: values.real(vars::input_pgs::MESH_EFFICIENCY),
             z_input,
-            ice: Ice::default(),
+            thermal: EngineThermal {
+                temperature: values.real(vars::engine::INITIAL_COOLANT_TEMPERATURE),
+            },
+            ice: Ice::with_friction_factor(
+                thermal_params
+                    .friction_factor(values.real(vars::engine::INITIAL_COOLANT_TEMPERATURE)),
+            ),
+            drag_film: drag_law.film_factor(),
+            thermal_params,
+            tyre_params,
+            drag_law,
+            drag_pairs,
+            one_way_capacity,
             battery,
             k0: k0_clutch,
             transmission,
@@ -750,15 +975,21 @@ impl Model for HybridVehicle {
         let mut locked = vec![false; nf];
         model.transmission.initially_locked(&mut locked);
         locked[e.k0] = model.k0.capacity(&model.k0_params) > 0.0;
+        if let Some(g) = e.grip {
+            locked[g] = true;
+        }
         let mut guess = vec![0.0; n];
         let mut weights = vec![1e-6; n];
-        guess[b.wheel] = values.real(vars::vehicle::SPEED_START) / model.vehicle.wheel_radius;
+        let w_start = values.real(vars::vehicle::SPEED_START) / model.vehicle.wheel_radius;
+        guess[b.wheel] = w_start;
+        guess[b.vehicle] = w_start;
         weights[b.ring] = 1e-3;
         // With K0 open the engine side can stand still whatever the vehicle does.
-        let pinned: &[usize] = if locked[e.k0] {
-            &[b.wheel]
-        } else {
-            &[b.wheel, b.ring]
+        let pinned: &[usize] = match (locked[e.k0], b.vehicle == b.wheel) {
+            (true, true) => &[b.wheel],
+            (false, true) => &[b.wheel, b.ring],
+            (true, false) => &[b.wheel, b.vehicle],
+            (false, false) => &[b.wheel, b.vehicle, b.ring],
         };
         model.state.omega =
             operators::consistent_speeds(&model.net, &locked, &guess, &weights, pinned);

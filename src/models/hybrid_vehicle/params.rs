@@ -2,9 +2,12 @@
 
 use super::variables as vars;
 use crate::components::battery::BatteryParams;
+use crate::components::clutch_drag::DragLaw;
+use crate::components::engine_thermal::ThermalParams;
 use crate::components::ice::IceParams;
 use crate::components::motor_generator::MgParams;
 use crate::components::table::Table1D;
+use crate::components::tyre::TyreParams;
 use crate::variables::Values;
 
 /// Vehicle, final drive and brake constants.
@@ -19,6 +22,8 @@ pub struct VehicleParams {
     pub final_drive_ratio: f64,
     pub final_drive_efficiency: f64,
     pub max_brake_torque: f64,
+    /// Inertia of the wheels on the driven axle (the rest turn with the vehicle body).
+    pub driven_wheel_inertia: f64,
 }
 
 pub const GRAVITY: f64 = 9.80665;
@@ -46,6 +51,12 @@ pub fn vehicle(values: &Values) -> Result<VehicleParams, String> {
         final_drive_ratio: values.real(vars::final_drive::RATIO),
         final_drive_efficiency: values.real(vars::final_drive::EFFICIENCY),
         max_brake_torque: values.real(vars::brake::MAX_TORQUE),
+        driven_wheel_inertia: values.real(vars::vehicle::WHEEL_INERTIA)
+            * f64::from(
+                values
+                    .integer(vars::vehicle::DRIVEN_WHEEL_COUNT)
+                    .min(values.integer(vars::vehicle::WHEEL_COUNT)),
+            ),
     })
 }
 
@@ -93,7 +104,64 @@ pub fn mg(values: &Values) -> MgParams {
         copper_loss: values.real(v::COPPER_LOSS_COEFFICIENT),
         iron_loss: values.real(v::IRON_LOSS_COEFFICIENT),
         friction_loss: values.real(v::FRICTION_LOSS_COEFFICIENT),
+        inverter_linear_loss: values.real(v::inverter::LINEAR_LOSS_COEFFICIENT),
+        inverter_quadratic_loss: values.real(v::inverter::QUADRATIC_LOSS_COEFFICIENT),
     }
+}
+
+pub fn tyre(values: &Values) -> TyreParams {
+    TyreParams {
+        friction: values.real(vars::road::FRICTION_COEFFICIENT),
+        sliding_ratio: values.real(vars::tyre::SLIDING_FRICTION_RATIO),
+        slip_stiffness: values.real(vars::tyre::SLIP_STIFFNESS_COEFFICIENT),
+        relaxation_length: values.real(vars::tyre::RELAXATION_LENGTH),
+        damping: values.real(vars::tyre::DAMPING),
+        load_share: values.real(vars::vehicle::DRIVEN_AXLE_LOAD_SHARE),
+        cg_height: values.real(vars::vehicle::CG_HEIGHT),
+        wheelbase: values.real(vars::vehicle::WHEELBASE),
+    }
+}
+
+pub fn thermal(values: &Values) -> Result<ThermalParams, String> {
+    use vars::engine as v;
+    let p = ThermalParams {
+        capacity: values.real(v::THERMAL_CAPACITY),
+        heat_fraction: values.real(v::HEAT_FRACTION),
+        ambient_conductance: values.real(v::AMBIENT_CONDUCTANCE),
+        radiator_conductance: values.real(v::RADIATOR_CONDUCTANCE),
+        thermostat_temperature: values.real(v::THERMOSTAT_TEMPERATURE),
+        thermostat_band: values.real(v::THERMOSTAT_BAND),
+        ambient_temperature: values.real(vars::ambient::TEMPERATURE),
+        reference_temperature: values.real(v::FRICTION_REFERENCE_TEMPERATURE),
+        friction_exponent: values.real(v::FRICTION_VISCOSITY_EXPONENT),
+        vogel_b: values.real(v::oil::VOGEL_B),
+        vogel_c: values.real(v::oil::VOGEL_C),
+    };
+    p.validate("")?;
+    let t0 = values.real(v::INITIAL_COOLANT_TEMPERATURE);
+    if t0 < p.vogel_c + 20.0 {
+        return Err(format!(
+            "engine.initialCoolantTemperature = {t0} K is below {} K, where the oil's Vogel equation (engine.oil.vogelC) does not hold",
+            p.vogel_c + 20.0
+        ));
+    }
+    Ok(p)
+}
+
+pub fn drag_law(values: &Values) -> Result<DragLaw, String> {
+    use vars::drag as v;
+    let law = DragLaw {
+        oil_temperature: values.real(v::OIL_TEMPERATURE),
+        reference_temperature: values.real(v::REFERENCE_TEMPERATURE),
+        vogel_b: values.real(v::oil::VOGEL_B),
+        vogel_c: values.real(v::oil::VOGEL_C),
+        clearance: values.real(v::CLEARANCE),
+        reference_clearance: values.real(v::REFERENCE_CLEARANCE),
+        critical_slip_speed: values.real(v::CRITICAL_SLIP_SPEED),
+        decay_exponent: values.real(v::DECAY_EXPONENT),
+    };
+    law.validate()?;
+    Ok(law)
 }
 
 pub fn battery(values: &Values) -> Result<BatteryParams, String> {
