@@ -38,7 +38,7 @@ impl Analog {
         let eval = |c: &[f64; 3]| {
             let re = c[0] - c[2] * w * w;
             let im = c[1] * w;
-            re.hypot(im)
+            libm::hypot(re, im)
         };
         eval(&self.num) / eval(&self.den)
     }

@@ -44,7 +44,7 @@ impl TyreParams {
     pub fn normal_load(&self, mass: f64, g: f64, grade: f64, acceleration: f64) -> f64 {
         let transfer = self.cg_height / self.wheelbase;
         (mass
-            * (g * (self.load_share * grade.cos() + transfer * grade.sin())
+            * (g * (self.load_share * libm::cos(grade) + transfer * libm::sin(grade))
                 + acceleration * transfer))
             .max(0.0)
     }

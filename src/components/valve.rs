@@ -35,7 +35,8 @@ impl Decay {
             *self = Decay {
                 h,
                 tau,
-                value: (-h / tau).exp(),
+                // libm, not std: the platforms' exp differ in the last bit.
+                value: libm::exp(-h / tau),
             };
         }
         self.value

@@ -256,16 +256,18 @@ def test_downshifts_follow_the_schedule(make_controller):
 
 
 @pytest.mark.parametrize("tau", [1.0, 3.0], ids=["filter-1s", "filter-3s"])
-def test_kickdown_at_constant_speed(make_controller, tau):
-    """tcu.loadHysteresis 0.2 and tcu.loadFilterTime `tau` (set here: the scenario needs 6th gear
-    at 23 m/s). Cruising at 23 m/s in 6th (input 151.4 rad/s), then full load: the filtered load
+def test_full_load_downshifts_of_the_schedule_at_constant_speed(make_controller, tau):
+    """The schedule alone (tcu.kickdownLoad 1.5 switches the kickdown detent off; see
+    test_kickdown_detent for it), tcu.loadHysteresis 0.2 and tcu.loadFilterTime `tau` (set
+    here: the scenario needs 6th gear at 23 m/s). Cruising at 23 m/s in 6th (input 151.4
+    rad/s), then full load: the filtered load
     raises the downshift line; 6 -> 5 in the first step where down(l) exceeds the input
     (l = 0.446: 0.59 s after the load step with 1 s, 1.77 s with 3 s), then 5 -> 4 where the
     line passes 193.9 rad/s (l = 0.85) or, with the 1 s filter (1.9 s), when the gear timer
     allows it (0.59 s + minimumGearTime 1.5 s = 2.09 s); no more (4th: 258.5 rad/s >
     downshiftSpeedHigh 209.4)."""
     ctl = make_controller("kickdown", {"tcu.loadHysteresis": 0.2, "tcu.loadFilterTime": tau,
-                                       "tcu.minimumGearTime": 1.5})
+                                       "tcu.minimumGearTime": 1.5, "tcu.kickdownLoad": 1.5})
     sw = Sweep(ctl)
     sw.ramp(23.0, 1.0)
     sw.hold(3.0)
@@ -276,6 +278,26 @@ def test_kickdown_at_constant_speed(make_controller, tau):
     assert [(g0, g1) for _, g0, g1 in shifts] == [(6, 5), (5, 4)], f"kickdown: {[(sw.rec[i]['t'], g0, g1) for i, g0, g1 in shifts]}"
     bound = check_shift_points(sw, shifts, f"kickdown, filter {tau} s")
     assert bound == [False, tau == 1.0], f"scenario: timer-bound shifts {bound}"
+
+
+def test_kickdown_detent(make_controller):
+    """The same cruise at 23 m/s in 6th with the default kickdown (tcu.kickdownLoad 0.95,
+    tcu.kickdownSpeedFraction 0.943 of tcu.upshiftSpeedHigh 366.5 = 345.6 rad/s): full load
+    gives 6 -> 4 in the first step (4th: 151.4 * 1.156/0.677 = 258.5 rad/s, at most 345.6; a
+    one-element swap), and nothing more while the speed holds (2nd would be two more down;
+    from 4th the limit allows 3rd only below 345.6 rad/s: 151.4 * 1.475/0.677 = 329.9, so
+    4 -> 3 follows once the 4th-gear shift has ended: kickdown passes the minimum time in gear)."""
+    ctl = make_controller("kickdown-detent", {"tcu.loadHysteresis": 0.2, "tcu.loadFilterTime": 1.0})
+    sw = Sweep(ctl)
+    sw.ramp(23.0, 1.0)
+    sw.hold(3.0)
+    assert sw.gear == 6, f"scenario: gear {sw.gear} at 23 m/s"
+    start = len(sw.rec)
+    sw.hold(3.0, 1.0)
+    shifts = sw.shifts(start)
+    steps = [i - start for i, _, _ in shifts]
+    assert [(g0, g1) for _, g0, g1 in shifts] == [(6, 4), (4, 3)], f"kickdown: {shifts}"
+    assert steps[0] == 0, f"the kickdown came {steps[0]} steps after the full-load step"
 
 
 @pytest.mark.parametrize("t_min", [None, 0.8], ids=["default", "0.8s"])
@@ -303,7 +325,8 @@ def test_no_hunting_with_a_pulsing_load(make_controller, v, half):
     tcu.loadFilterTime of 1 s, which "keeps a pulsing pedal from moving the shift lines"): the
     filter and the hysteresis allow at most one gear change (to the gear that suits the mean
     load); a hunting schedule changes gear with every pulse or two."""
-    ctl = make_controller("pulsing")
+    # A pedal pulsing below the kickdown detent: the schedule and its filter alone.
+    ctl = make_controller("pulsing", {"tcu.kickdownLoad": 1.5})
     sw = Sweep(ctl)
     sw.ramp(v, 1.0)
     sw.hold(15.0)

@@ -68,7 +68,7 @@ impl Tcu {
         self.time_in_gear += h;
         let load = load.clamp(0.0, 1.0);
         self.filtered_load += if p.load_filter_time > 0.0 {
-            (load - self.filtered_load) * (1.0 - (-h / p.load_filter_time).exp())
+            (load - self.filtered_load) * (1.0 - libm::exp(-h / p.load_filter_time))
         } else {
             load - self.filtered_load
         };

@@ -262,7 +262,7 @@ impl HybridVehicle {
         }
         self.capacity[self.e.brake] = self.brake_torque;
         self.static_capacity[self.e.brake] = self.brake_torque;
-        let rolling = v.mass * GRAVITY * v.rolling_resistance * grade.cos() * v.wheel_radius;
+        let rolling = v.mass * GRAVITY * v.rolling_resistance * libm::cos(grade) * v.wheel_radius;
         self.capacity[self.e.rolling] = rolling;
         self.static_capacity[self.e.rolling] = rolling;
         if let Some(g) = self.e.grip {
@@ -279,7 +279,7 @@ impl HybridVehicle {
         self.torque[self.b.mg] = self.mg_torque;
         let speed = w[self.b.vehicle] * v.wheel_radius;
         let aero = 0.5 * v.air_density * v.drag_area * speed * speed.abs();
-        let climbing = v.mass * GRAVITY * grade.sin();
+        let climbing = v.mass * GRAVITY * libm::sin(grade);
         self.torque[self.b.vehicle] = -(aero + climbing) * v.wheel_radius;
         // Mesh losses: transmission, input planetary set, final drive (from the last reactions).
         self.pair_torque[..3].copy_from_slice(&self.transmission.loss_torque);
