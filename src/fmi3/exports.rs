@@ -43,10 +43,30 @@ unsafe fn not_offered(c: fmi3Instance, function: &str, why: &str) -> fmi3Status 
 fn check_counts(n_vr: usize, n_values: usize) -> Result<(), String> {
     if n_vr != n_values {
         return Err(format!(
-            "nValues = {n_values} but nValueReferences = {n_vr}: this FMU has scalar variables only, one value per value reference"
+            "nValues = {n_values} but nValueReferences = {n_vr}: this FMU has no Binary variables, so each value reference stands for one value"
         ));
     }
     Ok(())
+}
+
+/// The scalars' value references that `vr` stands for (each array's elements in row-major
+/// order), checked to be `n_values` many: FMI 3.0 counts the elements of arrays in nValues.
+fn scalars_of(comp: &dyn Component, vr: &[u32], n_values: usize) -> Result<Vec<u32>, String> {
+    let arrays = comp.fmi3_arrays();
+    let scalars = arrays.expand(vr)?;
+    if scalars.len() != n_values {
+        let counts: Vec<String> = vr
+            .iter()
+            .map(|r| format!("{r}: {}", arrays.len_of(*r)))
+            .collect();
+        return Err(format!(
+            "nValues = {n_values} but the {} value reference(s) stand for {} value(s) (arrays count their elements; values by value reference: {})",
+            vr.len(),
+            scalars.len(),
+            counts.join(", ")
+        ));
+    }
+    Ok(scalars)
 }
 
 #[no_mangle]
@@ -354,10 +374,10 @@ macro_rules! getter {
             // SAFETY: arrays of the announced lengths as the standard describes.
             unsafe {
                 guarded(c, stringify!($name), Some(Call::Get), |comp| {
-                    check_counts(nvr, n_values)?;
                     let vr = slice(vr, nvr, "valueReferences")?;
-                    let out = slice_mut(value, nvr, "values")?;
-                    $convert(comp, vr, out)
+                    let scalars = scalars_of(comp, vr, n_values)?;
+                    let out = slice_mut(value, n_values, "values")?;
+                    $convert(comp, &scalars, out)
                 })
             }
         }
@@ -418,10 +438,10 @@ macro_rules! setter {
             // SAFETY: arrays of the announced lengths as the standard describes.
             unsafe {
                 guarded(c, stringify!($name), Some(Call::Set), |comp| {
-                    check_counts(nvr, n_values)?;
                     let vr = slice(vr, nvr, "valueReferences")?;
-                    let values = slice(value, nvr, "values")?;
-                    $convert(comp, vr, values)
+                    let scalars = scalars_of(comp, vr, n_values)?;
+                    let values = slice(value, n_values, "values")?;
+                    $convert(comp, &scalars, values)
                 })
             }
         }

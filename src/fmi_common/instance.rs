@@ -6,6 +6,7 @@
 //! refuses a call; an error then moves the instance to the Error state (only get, FMU-state,
 //! reset and free calls are allowed there).
 
+use super::arrays::ArrayTable;
 use super::fmu_state::{self, Snapshot, StateBox, StateHeader, STATE_MAGIC};
 use super::logger::{self, Logger};
 use super::state_machine::{Call, FmiState};
@@ -113,6 +114,8 @@ pub trait Component: Send {
     /// Variables of a type no model has (String; FMI 3.0's Float32, Int8, ..., Binary): any
     /// value reference is unknown, or a variable of another type.
     fn check_no_variables_of(&self, vr: &[u32], type_name: &str) -> CallResult;
+    /// The FMI 3.0 arrays of the model (value references → the scalars they stand for).
+    fn fmi3_arrays(&self) -> &ArrayTable;
     /// Whether the model has internal steps ([`Component::plan_step`] can split a step).
     fn splits_steps(&self) -> bool;
     fn do_step(&mut self, time: f64, step: f64, no_prior_state: bool) -> CallResult;
@@ -166,6 +169,8 @@ pub struct Instance<M: Model> {
     n_clamped: usize,
     /// Value indices of the Real outputs, checked to be finite after every step.
     real_outputs: Vec<usize>,
+    /// The model's FMI 3.0 arrays (empty for an FMI 2.0 instance, which has scalars only).
+    arrays: ArrayTable,
 }
 
 impl<M: Model> Instance<M> {
@@ -195,6 +200,10 @@ impl<M: Model> Instance<M> {
                 .filter(|v| v.var_type == VarType::Real && v.causality == Causality::Output)
                 .map(|v| v.index)
                 .collect(),
+            arrays: match interface {
+                Interface::Fmi2 => ArrayTable::default(),
+                Interface::Fmi3 => ArrayTable::of(M::info()),
+            },
         }
     }
 
@@ -806,6 +815,10 @@ impl<M: Model> Component for Instance<M> {
             self.values.booleans[index] = *x != 0;
         }
         self.hand_over_tuned(before)
+    }
+
+    fn fmi3_arrays(&self) -> &ArrayTable {
+        &self.arrays
     }
 
     fn check_no_variables_of(&self, vr: &[u32], type_name: &str) -> CallResult {

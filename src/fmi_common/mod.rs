@@ -5,6 +5,7 @@
 //! (`catch_unwind`, pointer checks). It knows models only through [`crate::model::Model`] and
 //! nothing of physics; each C layer adds only its API's signatures and rules.
 
+pub mod arrays;
 pub mod fmu_state;
 pub mod guard;
 pub mod instance;

@@ -5,6 +5,7 @@ fmi3Error and a message naming the problem)."""
 
 from __future__ import annotations
 
+import re
 import zipfile
 from ctypes import byref, c_bool, c_double, c_size_t, c_uint
 
@@ -61,17 +62,54 @@ def test_shaft_terminals_pair_speed_and_torque():
     }
 
 
+INDEXED = re.compile(r"^(.+)\[(\d+)\]$")
+
+
 def test_same_variables_units_and_defaults_as_fmi2():
+    """Every FMI 2.0 scalar is in the FMI 3.0 description with the same value reference,
+    causality, variability, unit, start and range, except the elements of an indexed family
+    `name[1]..name[n]`: those are element k of the one-dimensional FMI 3.0 array `name`, whose
+    value reference is that of `name[1]` and whose start lists the elements' starts."""
     for model in MODELS:
         md2 = fmpy.read_model_description(str(fmu_file(model, 2)))
         md3 = fmpy.read_model_description(str(fmu_file(model, 3)))
+        v2 = {v.name: v for v in md2.modelVariables}
         v3 = {v.name: v for v in md3.modelVariables}
-        assert set(v3) == {v.name for v in md2.modelVariables} | {"time"}
         assert v3["time"].causality == "independent"
+        expected_names = {"time"}
         for v in md2.modelVariables:
-            w = v3[v.name]
-            assert (w.valueReference, w.causality, w.variability, w.unit, w.start, w.min, w.max) == (
+            m = INDEXED.match(v.name)
+            if v.name in v3:
+                w, start = v3[v.name], v.start
+                assert not w.dimensions, v.name
+                expected_names.add(v.name)
+            else:
+                assert m, f"{model}: {v.name} is missing from the FMI 3.0 description"
+                base, k = m.group(1), int(m.group(2))
+                w = v3[base]
+                assert [d.start for d in w.dimensions] == [
+                    sum(1 for n in v2 if INDEXED.match(n) and INDEXED.match(n).group(1) == base)], v.name
+                assert w.valueReference == v2[f"{base}[1]"].valueReference, v.name
+                start = w.start.split()[k - 1] if w.start is not None else None
+                expected_names.add(base)
+                assert (w.causality, w.variability, w.unit, w.min, w.max) == (
+                    v.causality, v.variability, v.unit, v.min, v.max), v.name
+                assert start == v.start, v.name
+                continue
+            assert (w.valueReference, w.causality, w.variability, w.unit, start, w.min, w.max) == (
                 v.valueReference, v.causality, v.variability, v.unit, v.start, v.min, v.max), v.name
+        assert set(v3) == expected_names, model
+        # FMI 3.0 value references are unique (the arrays' other elements have none).
+        vrs = [w.valueReference for w in md3.modelVariables]
+        assert len(vrs) == len(set(vrs)), model
+    # The tables and the gear ratios are arrays (issue: "arrays for the valve tables").
+    md3 = fmpy.read_model_description(str(fmu_file("HybridController", 3)))
+    assert [d.start for d in {v.name: v for v in md3.modelVariables}["tcu.ratio"].dimensions] == [6]
+    md3 = fmpy.read_model_description(str(fmu_file("Gearbox", 3)))
+    names = {v.name: v for v in md3.modelVariables}
+    for e in ["C1", "C2", "C3", "B1", "B2"]:
+        for table in ["current", "pressure"]:
+            assert [d.start for d in names[f"{e}.valve.{table}"].dimensions] == [6]
 
 
 def test_intermediate_update_delivers_every_internal_step_in_order():

@@ -139,6 +139,184 @@ const TYPE_ATTRIBUTES: [&str; 10] = [
     "start",
 ];
 
+/// One FMI 3.0 scalar variable before the arrays are formed: its FMI 2.0 type element name
+/// and its FMI 3.0 attributes.
+struct Variable {
+    kind: String,
+    attrs: Attrs,
+}
+
+fn parse_bound(v: &Variable, key: &str) -> Result<Option<f64>> {
+    get(&v.attrs, key)
+        .map(|t| {
+            t.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("{key}=\"{t}\" is not a number"))
+        })
+        .transpose()
+}
+
+/// The arrays among `variables`, by the rule that the library's FMI 3.0 value access uses too
+/// ([`fmi_interface::arrays`]).
+fn find_arrays(variables: &[Variable]) -> Result<Vec<fmi_interface::arrays::Array>> {
+    let mut scalars = Vec::new();
+    for v in variables {
+        scalars.push(fmi_interface::arrays::Scalar {
+            name: get(&v.attrs, "name").unwrap_or(""),
+            signature: fmi_interface::arrays::Signature::new(
+                &v.kind,
+                get(&v.attrs, "causality").unwrap_or("local"),
+                get(&v.attrs, "variability").unwrap_or("continuous"),
+                get(&v.attrs, "unit").unwrap_or(""),
+                parse_bound(v, "min")?,
+                parse_bound(v, "max")?,
+            ),
+        });
+    }
+    Ok(fmi_interface::arrays::arrays(&scalars))
+}
+
+/// Attributes that one FMI 3.0 array declares once for all its elements, besides those of
+/// [`fmi_interface::arrays::Signature`]: the elements must agree on them.
+const SHARED_ARRAY_ATTRIBUTES: [&str; 7] = [
+    "initial",
+    "declaredType",
+    "quantity",
+    "displayUnit",
+    "relativeQuantity",
+    "nominal",
+    "unbounded",
+];
+
+/// The attributes of the array whose elements are `elements` (FMI 3.0 section 2.4.7.3: one
+/// value reference, the start values of all elements in row-major order).
+fn array_attributes(name: &str, elements: &[&Variable]) -> Result<Attrs> {
+    let first = elements[0];
+    for key in SHARED_ARRAY_ATTRIBUTES {
+        if elements
+            .iter()
+            .any(|e| get(&e.attrs, key) != get(&first.attrs, key))
+        {
+            return Err(format!(
+                "the elements of array {name} differ in {key}: an FMI 3.0 array declares it once"
+            ));
+        }
+    }
+    let descriptions: Vec<&str> = elements
+        .iter()
+        .map(|e| get(&e.attrs, "description").unwrap_or(""))
+        .collect();
+    let n = elements.len();
+    let description = if descriptions.iter().all(|d| *d == descriptions[0]) {
+        descriptions[0].to_string()
+    } else {
+        format!(
+            "{n} elements ({name}[1]..{name}[{n}] in FMI 2.0); [1]: {}",
+            descriptions[0]
+        )
+    };
+    let starts: Vec<Option<&str>> = elements.iter().map(|e| get(&e.attrs, "start")).collect();
+    let mut out = Attrs::new();
+    for (k, v) in &first.attrs {
+        match k.as_str() {
+            "name" => out.push((k.clone(), name.to_string())),
+            "description" => out.push((k.clone(), description.clone())),
+            "start" => {
+                let all: Option<Vec<&str>> = starts.iter().copied().collect();
+                let all = all.ok_or_else(|| {
+                    format!("some elements of array {name} have a start value, others not")
+                })?;
+                out.push((k.clone(), all.join(" ")));
+            }
+            _ => out.push((k.clone(), v.clone())),
+        }
+    }
+    if starts[0].is_none() && starts.iter().any(Option::is_some) {
+        return Err(format!(
+            "some elements of array {name} have a start value, others not"
+        ));
+    }
+    Ok(out)
+}
+
+/// Writes the variables (arrays as one element with a `<Dimension>`) and returns the FMI 3.0
+/// value reference of each FMI 2.0 variable by its 1-based index: an array element's is the
+/// array's.
+fn write_variables(out: &mut String, variables: &[Variable]) -> Result<BTreeMap<usize, String>> {
+    let arrays = find_arrays(variables)?;
+    let mut array_of: BTreeMap<usize, usize> = BTreeMap::new();
+    for (a, array) in arrays.iter().enumerate() {
+        for &e in &array.elements {
+            array_of.insert(e, a);
+        }
+    }
+    let mut index_to_vr = BTreeMap::new();
+    for (i, v) in variables.iter().enumerate() {
+        let kind = variable_element(&v.kind)?;
+        match array_of.get(&i) {
+            None => {
+                element(out, 4, kind, &v.attrs, true);
+                index_to_vr.insert(i + 1, get(&v.attrs, "valueReference").unwrap_or("").into());
+            }
+            Some(&a) => {
+                let array = &arrays[a];
+                let head = &variables[array.elements[0]];
+                index_to_vr.insert(
+                    i + 1,
+                    get(&head.attrs, "valueReference").unwrap_or("").into(),
+                );
+                if i != array.elements[0] {
+                    continue;
+                }
+                let elements: Vec<&Variable> =
+                    array.elements.iter().map(|&e| &variables[e]).collect();
+                element(
+                    out,
+                    4,
+                    kind,
+                    &array_attributes(&array.name, &elements)?,
+                    false,
+                );
+                let dim = vec![("start".to_string(), array.elements.len().to_string())];
+                element(out, 6, "Dimension", &dim, true);
+                end(out, 4, kind);
+            }
+        }
+    }
+    Ok(index_to_vr)
+}
+
+/// Dependencies on several elements of one array name the array once (FMI 3.0 value
+/// references are unique in the list); their kinds must then agree.
+fn dedup_dependencies(
+    vrs: Vec<String>,
+    kinds: Option<Vec<&str>>,
+) -> Result<(Vec<String>, Option<Vec<String>>)> {
+    if let Some(k) = &kinds {
+        if k.len() != vrs.len() {
+            return Err("dependencies and dependenciesKind differ in length".into());
+        }
+    }
+    let mut out_vrs: Vec<String> = Vec::new();
+    let mut out_kinds: Vec<String> = Vec::new();
+    for (i, vr) in vrs.into_iter().enumerate() {
+        let kind = kinds.as_ref().map(|k| k[i].to_string());
+        if let Some(at) = out_vrs.iter().position(|v| *v == vr) {
+            if kind.is_some() && kind.as_deref() != Some(out_kinds[at].as_str()) {
+                return Err(format!(
+                    "dependencies on the elements of array value reference {vr} differ in kind"
+                ));
+            }
+            continue;
+        }
+        out_vrs.push(vr);
+        if let Some(k) = kind {
+            out_kinds.push(k);
+        }
+    }
+    Ok((out_vrs, kinds.map(|_| out_kinds)))
+}
+
 /// Generates the FMI 3.0 model description from the FMI 2.0 source (without GUID).
 pub fn model_description(source: &str) -> Result<String> {
     let token = fmi_interface::guid::instantiation_token(source)?;
@@ -147,10 +325,14 @@ pub fn model_description(source: &str) -> Result<String> {
     reader.config_mut().trim_text(true);
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let mut stack: Vec<String> = Vec::new();
-    // Value reference of each ScalarVariable by its 1-based index (for ModelStructure).
-    let mut vr_by_index: BTreeMap<usize, String> = BTreeMap::new();
+    // The variables in declaration order (written at </ModelVariables>, when the arrays are
+    // known), and then the FMI 3.0 value reference of each ScalarVariable by its 1-based
+    // index (for ModelStructure).
+    let mut variables: Vec<Variable> = Vec::new();
+    let mut index_to_vr: BTreeMap<usize, String> = BTreeMap::new();
     let mut scalar: Option<Attrs> = None;
     let mut structure_section = String::new();
+    let mut written_unknowns: std::collections::BTreeSet<(String, String)> = Default::default();
     loop {
         let event = reader
             .read_event()
@@ -170,10 +352,13 @@ pub fn model_description(source: &str) -> Result<String> {
                     }
                     "Real" | "Integer" | "Boolean" | "Outputs" | "InitialUnknowns"
                     | "Derivatives" => {}
+                    "ModelVariables" => {
+                        index_to_vr = write_variables(&mut out, &variables)?;
+                        end(&mut out, 2 * depth, &name);
+                    }
                     "Unit"
                     | "UnitDefinitions"
                     | "LogCategories"
-                    | "ModelVariables"
                     | "ModelStructure"
                     | "fmiModelDescription"
                     | "CoSimulation"
@@ -244,7 +429,6 @@ pub fn model_description(source: &str) -> Result<String> {
                         get(&a, "name").unwrap_or("?")
                     ));
                 }
-                vr_by_index.insert(vr_by_index.len() + 1, vr.to_string());
                 scalar = Some(a);
             }
             "Real" | "Integer" | "Boolean"
@@ -267,7 +451,10 @@ pub fn model_description(source: &str) -> Result<String> {
                 if get(&s, "causality") == Some("output") {
                     merged.push(("intermediateUpdate".into(), "true".into()));
                 }
-                element(&mut out, 4, variable_element(&name)?, &merged, true);
+                variables.push(Variable {
+                    kind: name.clone(),
+                    attrs: merged,
+                });
             }
             "ModelStructure" => element(&mut out, 2, &name, &a, empty),
             "Outputs" => structure_section = "Output".into(),
@@ -278,20 +465,28 @@ pub fn model_description(source: &str) -> Result<String> {
                     let i: usize = index
                         .parse()
                         .map_err(|_| format!("Unknown index \"{index}\" is not a number"))?;
-                    vr_by_index
+                    index_to_vr
                         .get(&i)
                         .cloned()
                         .ok_or_else(|| format!("Unknown index {i} names no variable"))
                 };
-                let mut unknown = vec![(
-                    "valueReference".to_string(),
-                    to_vr(get(&a, "index").unwrap_or(""))?,
-                )];
-                if let Some(deps) = get(&a, "dependencies") {
-                    let vrs: Result<Vec<String>> = deps.split_whitespace().map(to_vr).collect();
-                    unknown.push(("dependencies".into(), vrs?.join(" ")));
+                let vr = to_vr(get(&a, "index").unwrap_or(""))?;
+                // The elements of an array are one unknown in FMI 3.0: written once.
+                if !written_unknowns.insert((structure_section.clone(), vr.clone())) {
+                    continue;
                 }
-                if let Some(kinds) = get(&a, "dependenciesKind") {
+                let mut unknown = vec![("valueReference".to_string(), vr)];
+                if let Some(deps) = get(&a, "dependencies") {
+                    let vrs: Vec<String> =
+                        deps.split_whitespace().map(to_vr).collect::<Result<_>>()?;
+                    let kinds: Option<Vec<&str>> =
+                        get(&a, "dependenciesKind").map(|k| k.split_whitespace().collect());
+                    let (vrs, kinds) = dedup_dependencies(vrs, kinds)?;
+                    unknown.push(("dependencies".into(), vrs.join(" ")));
+                    if let Some(kinds) = kinds {
+                        unknown.push(("dependenciesKind".into(), kinds.join(" ")));
+                    }
+                } else if let Some(kinds) = get(&a, "dependenciesKind") {
                     unknown.push(("dependenciesKind".into(), kinds.into()));
                 }
                 element(&mut out, 4, &structure_section, &unknown, true);
@@ -327,6 +522,9 @@ mod tests {
         let (md2, _) = crate::model::ModelDescription::parse_source(&src).unwrap();
         let xml = model_description(&src).unwrap();
         for v in &md2.variables {
+            if fmi_interface::arrays::split_index(v.name()).is_some() {
+                continue; // array elements: see the test below
+            }
             let kind = variable_element(&v.kind).unwrap();
             let needle = format!(
                 "<{kind} name=\"{}\" valueReference=\"{}\"",
@@ -343,6 +541,34 @@ mod tests {
         assert!(xml.contains("causality=\"independent\""));
         assert!(xml.contains("mightReturnEarlyFromDoStep=\"true\""));
         assert!(xml.contains("hasEventMode=\"false\""));
+    }
+
+    #[test]
+    fn indexed_families_become_arrays_with_the_first_elements_value_reference() {
+        let xml = model_description(&source("HybridController")).unwrap();
+        let ratio = "<Float64 name=\"tcu.ratio\" valueReference=\"24\"";
+        let at = xml
+            .find(ratio)
+            .unwrap_or_else(|| panic!("{ratio} in\n{xml}"));
+        let rest = &xml[at..];
+        assert!(rest[..rest.find('>').unwrap()].contains("start=\"3.53 2.14 "));
+        assert!(rest.contains("<Dimension start=\"6\"/>"));
+        assert!(!xml.contains("name=\"tcu.ratio["));
+        assert!(!xml.contains("valueReference=\"25\""));
+        let xml = model_description(&source("Clutch")).unwrap();
+        assert!(xml.contains("<Float64 name=\"valve.current\" valueReference=\"8\""));
+        assert!(xml.contains("<Float64 name=\"valve.pressure\""));
+        assert!(!xml.contains("name=\"valve.current["));
+    }
+
+    #[test]
+    fn structure_names_each_array_once() {
+        let deps = vec!["8".to_string(), "8".to_string(), "3".to_string()];
+        let (vrs, kinds) =
+            dedup_dependencies(deps.clone(), Some(vec!["fixed", "fixed", "dependent"])).unwrap();
+        assert_eq!(vrs, ["8", "3"]);
+        assert_eq!(kinds.unwrap(), ["fixed", "dependent"]);
+        assert!(dedup_dependencies(deps, Some(vec!["fixed", "dependent", "dependent"])).is_err());
     }
 
     #[test]

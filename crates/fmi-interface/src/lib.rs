@@ -2,6 +2,7 @@
 //! that each is written once: the GUID derived from a model description's content, and the
 //! C functions the library exports.
 
+pub mod arrays;
 pub mod functions;
 pub mod guid;
 
