@@ -111,3 +111,19 @@ def test_a_wrong_nvalues_or_an_elements_fmi2_reference_is_refused_with_a_message
     with pytest.raises(FMICallException):
         inst.fmu.setFloat64([vr], CURRENT[:5] + [2.5])
     assert "outside its allowed range" in messages(inst)
+
+
+@pytest.mark.parametrize("model", ["Clutch", "Gearbox", "HybridVehicle", "HybridController", "DriveCycle"])
+def test_every_declared_array_reads_back_its_start_values_and_nothing_else_is_an_array(model):
+    """The library's array table agrees with the model description: every declared array
+    reads back its n start values with nValues = n, and every scalar with nValues = 1."""
+    inst = Instance(model, 3)
+    inst.fmu.enterInitializationMode(startTime=0.0)
+    for v in inst.md.modelVariables:
+        if v.type != "Float64" or v.name == "time":
+            continue
+        n = v.dimensions[0].start if v.dimensions else 1
+        got = inst.fmu.getFloat64([v.valueReference], n)
+        if v.dimensions and v.start is not None:
+            assert bits(got).tolist() == bits([float(x) for x in v.start.split()]).tolist(), v.name
+    assert not [r for r in inst.log if r.status >= ERROR]

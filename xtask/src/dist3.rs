@@ -59,6 +59,37 @@ fn documentation(root: &Path, m: &ModelFile) -> Result<String> {
         None
     };
     let page = doc::render(&m.md, &rel(&m.path), fragment.as_deref());
+    let source = util::read_to_string(&m.path)?;
+    let (_, arrays) = fmi3::model_description_and_arrays(&source)
+        .map_err(|e| format!("{}: {e}", rel(&m.path)))?;
+    let array_text = if arrays.is_empty() {
+        "All variables are scalars (the tables above list them).".to_string()
+    } else {
+        let rows: String = arrays
+            .iter()
+            .map(|a| {
+                format!(
+                    "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td><code>{}</code>..<code>{}[{}]</code></td></tr>\n",
+                    doc::escape(&a.name),
+                    doc::escape(&a.value_reference),
+                    a.len,
+                    doc::escape(&a.first_element),
+                    doc::escape(&a.name),
+                    a.len
+                )
+            })
+            .collect();
+        format!(
+            "Each indexed family <code>name[1]</code>..<code>name[n]</code> of the tables above \
+(same type, causality, variability, unit and range) is one FMI 3.0 array <code>name</code> with \
+<code>&lt;Dimension start=\"n\"/&gt;</code>: its value reference is that of element [1] (the \
+other elements' value references do not exist in FMI 3.0), its start lists the elements' start \
+values, and <code>fmi3Get</code>/<code>fmi3Set</code> read and write its n elements in order \
+(<code>nValues</code> counts elements). Other variables, such as the per-element outputs named \
+after a clutch or brake, stay scalars.</p>\n<table>\n<tr><th>FMI 3.0 array</th><th>value \
+reference</th><th>elements</th><th>FMI 2.0 scalars</th></tr>\n{rows}</table>\n<p>"
+        )
+    };
     let section = format!(
         "<h2 id=\"fmi3\">FMI 3.0</h2>\n<section>\n<p>This is the FMI 3.0 co-simulation FMU of {name}, \
 generated from the same source description as its FMI 2.0 FMU: the same variables, value \
@@ -66,7 +97,7 @@ references, units, ranges and defaults. Mapping: <code>Real</code> → <code>Flo
 <code>Integer</code> → <code>Int32</code>, <code>Boolean</code> → <code>Boolean</code>; the GUID \
 becomes an <code>instantiationToken</code> derived the same way; FMI 3.0's independent variable \
 <code>time</code> has value reference {time_vr}. No parameter sizes anything, so there are no \
-structural parameters; all variables stay scalars (the tables above list them).</p>\n\
+structural parameters. {array_text}</p>\n\
 <p>Intermediate update: a master that passes an <code>intermediateUpdate</code> callback gets \
 every internal step (<code>maxInternalStep</code>), with the outputs of that step readable in the \
 callback. Early return: with <code>earlyReturnAllowed</code>, <code>fmi3DoStep</code> returns at \
@@ -76,7 +107,8 @@ or where the master asks in the callback. Event mode is not offered \
 (<code>hasEventMode=\"false\"</code>). An FMU state of the FMI 2.0 FMU is refused by this one, \
 and the other way round.</p>\n</section>\n",
         name = doc::escape(m.md.model_name()),
-        time_vr = fmi3::TIME_VALUE_REFERENCE
+        time_vr = fmi3::TIME_VALUE_REFERENCE,
+        array_text = array_text
     );
     Ok(match page.rfind("<footer>") {
         Some(at) => format!("{}{section}{}", &page[..at], &page[at..]),

@@ -242,7 +242,11 @@ fn array_attributes(name: &str, elements: &[&Variable]) -> Result<Attrs> {
 /// Writes the variables (arrays as one element with a `<Dimension>`) and returns the FMI 3.0
 /// value reference of each FMI 2.0 variable by its 1-based index: an array element's is the
 /// array's.
-fn write_variables(out: &mut String, variables: &[Variable]) -> Result<BTreeMap<usize, String>> {
+fn write_variables(
+    out: &mut String,
+    variables: &[Variable],
+    written: &mut Vec<ArrayInfo>,
+) -> Result<BTreeMap<usize, String>> {
     let arrays = find_arrays(variables)?;
     let mut array_of: BTreeMap<usize, usize> = BTreeMap::new();
     for (a, array) in arrays.iter().enumerate() {
@@ -277,6 +281,12 @@ fn write_variables(out: &mut String, variables: &[Variable]) -> Result<BTreeMap<
                     &array_attributes(&array.name, &elements)?,
                     false,
                 );
+                written.push(ArrayInfo {
+                    name: array.name.clone(),
+                    value_reference: get(&head.attrs, "valueReference").unwrap_or("").into(),
+                    first_element: get(&head.attrs, "name").unwrap_or("").into(),
+                    len: array.elements.len(),
+                });
                 let dim = vec![("start".to_string(), array.elements.len().to_string())];
                 element(out, 6, "Dimension", &dim, true);
                 end(out, 4, kind);
@@ -317,8 +327,24 @@ fn dedup_dependencies(
     Ok((out_vrs, kinds.map(|_| out_kinds)))
 }
 
+/// One FMI 3.0 array of a model description, for its documentation.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ArrayInfo {
+    pub name: String,
+    pub value_reference: String,
+    /// The FMI 2.0 name of element \[1\] (the others follow it in the table of variables).
+    pub first_element: String,
+    pub len: usize,
+}
+
 /// Generates the FMI 3.0 model description from the FMI 2.0 source (without GUID).
 pub fn model_description(source: &str) -> Result<String> {
+    Ok(model_description_and_arrays(source)?.0)
+}
+
+/// The FMI 3.0 model description and the arrays it declares.
+pub fn model_description_and_arrays(source: &str) -> Result<(String, Vec<ArrayInfo>)> {
+    let mut arrays: Vec<ArrayInfo> = Vec::new();
     let token = fmi_interface::guid::instantiation_token(source)?;
     let has_internal_steps = source.contains("name=\"maxInternalStep\"");
     let mut reader = Reader::from_str(source);
@@ -353,7 +379,7 @@ pub fn model_description(source: &str) -> Result<String> {
                     "Real" | "Integer" | "Boolean" | "Outputs" | "InitialUnknowns"
                     | "Derivatives" => {}
                     "ModelVariables" => {
-                        index_to_vr = write_variables(&mut out, &variables)?;
+                        index_to_vr = write_variables(&mut out, &variables, &mut arrays)?;
                         end(&mut out, 2 * depth, &name);
                     }
                     "Unit"
@@ -500,7 +526,7 @@ pub fn model_description(source: &str) -> Result<String> {
             stack.push(name);
         }
     }
-    Ok(out)
+    Ok((out, arrays))
 }
 
 #[cfg(test)]
