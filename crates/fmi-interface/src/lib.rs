@@ -4,6 +4,7 @@
 
 pub mod arrays;
 pub mod functions;
+#[cfg(feature = "guid")]
 pub mod guid;
 
 /// The value reference of FMI 3.0's independent variable `time` in every FMI 3.0 model
