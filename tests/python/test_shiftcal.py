@@ -32,11 +32,18 @@ from shiftcal import calibrate, cases, model, objective  # noqa: E402
 from shiftcal.cases import ShiftCase, ShiftKind  # noqa: E402
 from shiftcal.rig import FmuSession, HybridRig  # noqa: E402
 
-BAD_START = {  # slow fill, long torque phase and end ramp, a harsh inertia phase
-    "gearbox.shift.fillPulseCurrent": 2.0,
-    "gearbox.shift.fillHoldTime": 0.3,
+#: A start calibration that is bad in the parameters that matter for the closed-loop shift
+#: control: a speed controller with a fifth of its default gain and no look-ahead (the valve and
+#: piston lag make it overshoot: harsh jerk), an inertia-phase trajectory three times the
+#: default, a fill pulse over-long for fill detection (0.038 s against 0.033 s: the piston
+#: arrives on the plates with too much pressure), a long torque phase and end ramp. It has no
+#: hard failure (no tie-up, one lock each, all complete): the search must lower the cost terms.
+BAD_START = {
+    "gearbox.shift.slipControlGain": 1.0,
+    "gearbox.shift.slipControlLookAhead": 0.0,
+    "gearbox.shift.inertiaPhaseTime": 0.8,
+    "gearbox.shift.fillPulseTime": 0.038,
     "gearbox.shift.torquePhaseTime": 0.6,
-    "gearbox.shift.inertiaPhaseMargin": 3.0,
     "gearbox.shift.endTime": 0.4,
 }
 
@@ -247,6 +254,16 @@ def test_small_seeded_search_lowers_a_bad_objective(hv_fmu, hv_info, vehicle_par
     res = run(2)
     start, best = res.values[0][0], res.values[res.best][0]
     assert res.trials[0] == {d.name: d.start for d in dims}
+    # The start is bad in parameters that matter: far worse than the default calibration, and
+    # through the cost terms alone (no penalty the search could remove by one parameter).
+    ev = calibrate.Evaluator(hv_fmu, vehicle_params, points, 0, None)
+    try:
+        default = objective.objective(ev([{d.name: hv_info[d.name].start for d in dims}])[0])
+    finally:
+        ev.close()
+    assert start >= 3.0 * default, f"bad start {start:.3f}, default calibration {default:.3f}"
+    assert not any(m["lastShiftTieUp"] or m["locks"] != 1 or not m["completed"]
+                   for m in res.results[0])
     assert best <= 0.7 * start, f"objective {start:.3f} -> {best:.3f}: less than 30 % lower"
     again = run(0)  # in-process, no Dask: the same seed gives the same trials and values
     assert again.trials == res.trials and again.values == res.values

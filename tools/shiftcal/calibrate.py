@@ -1,9 +1,11 @@
 """``python -m shiftcal calibrate``: a seeded calibration search of the shift control on Dask.
 
 * **Search space** (:func:`search_space`): the HybridVehicle's tunable parameters that
-  ``search.json`` selects by name (fill pulse and hold, torque-phase time, margins, end ramp,
-  torque-reduction fraction, downshift slip fraction, and any slip target or gain the FMU
-  declares), bounds from the modelDescription, narrowed by the file.
+  ``search.json`` selects by name (fill pulse, hold and detection pressure, torque-phase
+  times, margins, end ramp, torque-reduction fraction, downshift slip fraction, and the
+  closed-loop control's inertia-phase time, speed-controller gains and look-ahead, sync slip
+  offset and pull torque), bounds from the modelDescription, narrowed by the file to the
+  physically sensible band (the file's description says why).
 * **Operating points**: :data:`shiftcal.cases.CALIBRATION_POINTS` (12, three per shift type),
   the first ``--points N`` of them, or a chosen set (``--cases FILE``, or ``--cases map``).
 * **Objective**: :func:`shiftcal.objective.objective` (mean shift cost; its docstring defines
