@@ -200,6 +200,9 @@ pub struct GearTrain {
     /// For each driving gear, the torque each element carries per unit input torque (lossless
     /// statics), ordered as [`Gear::DRIVING`].
     pub torque_factors: [[f64; 5]; 7],
+    /// Closed-form ratio of each driving gear, ordered as [`Gear::DRIVING`] (kept here so that
+    /// the shift control does not redo the divisions at every step).
+    pub ratios: [f64; 7],
     /// For each set of elements (bit mask), whether locking them all leaves the gear train
     /// unable to turn.
     pub immobile: [bool; 32],
@@ -211,6 +214,8 @@ impl GearTrain {
     pub fn build(net: &mut Network, input: Node, output: Node, p: &GearTrainParams) -> GearTrain {
         let mut train = GearTrain::assemble(net, input, output, p);
         train.torque_factors = GearTrain::statics(p);
+        train.ratios =
+            std::array::from_fn(|i| p.closed_form_ratio(Gear::DRIVING[i]).unwrap_or(0.0));
         train.immobile = train.mobility(net);
         train
     }
@@ -307,6 +312,7 @@ impl GearTrain {
                 p.ravigneaux_efficiency,
             ],
             torque_factors: [[0.0; 5]; 7],
+            ratios: [0.0; 7],
             immobile: [false; 32],
         }
     }

@@ -316,7 +316,6 @@ impl Transmission {
             self.currents = commanded;
         } else {
             let (locked, slip) = self.feedback(net, state);
-            let ratios: [f64; 7] = std::array::from_fn(|i| self.ratio(Gear::DRIVING[i]));
             let fb = Feedback {
                 locked,
                 slip,
@@ -324,7 +323,7 @@ impl Transmission {
                 input_speed: state.omega[body(self.train.input)],
                 output_speed: state.omega[body(self.train.output)],
                 chamber_pressure: std::array::from_fn(|i| self.clutches[i].chamber_pressure()),
-                ratios: &ratios,
+                ratios: &self.train.ratios,
                 torque_factors: &self.train.torque_factors,
                 maps: &self.maps,
             };

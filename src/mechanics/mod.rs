@@ -4,6 +4,7 @@
 
 pub mod network;
 pub mod operators;
+pub mod slots;
 pub mod solver;
 
 pub use network::{Coupling, FrictionElement, Network, Node};

@@ -21,6 +21,7 @@
 
 use super::network::{Network, Node};
 use super::operators::{self, Operators};
+use super::slots::Slots;
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
@@ -101,11 +102,19 @@ pub struct Workspace {
     last: Option<((u64, u64), usize)>,
     /// Row of each locked element's reaction in `lambda` (usize::MAX when not locked).
     row_of: Vec<usize>,
+    /// Element ends as slot indices, and per slot (see [`Slots`]): applied torques,
+    /// accelerations, speeds now and at the start of the interval being advanced.
+    slots: Slots,
     f: Vec<f64>,
     a: Vec<f64>,
+    x: Vec<f64>,
+    x0: Vec<f64>,
+    /// Slip of each friction element at the current speeds.
+    slip: Vec<f64>,
     lambda: Vec<f64>,
-    omega0: Vec<f64>,
-    /// Numerical zero of slip speeds for the current speeds (set by `solve`).
+    /// Numerical zero of slip speeds for the current speeds (set by [`refresh`]).
+    eps_now: f64,
+    /// The same, as it was when `solve` last ran (what the torques of slipping elements use).
     eps: f64,
 }
 
@@ -138,6 +147,21 @@ impl Hasher for KeyHasher {
 }
 
 impl Workspace {
+    /// Sizes the scratch vectors for `net` (slots of the ground and driven nodes stay 0.0 in
+    /// the acceleration vector).
+    fn prepare(&mut self, net: &Network) {
+        self.slots.ensure(net);
+        let len = Slots::len(net);
+        for v in [&mut self.f, &mut self.a, &mut self.x, &mut self.x0] {
+            if v.len() != len {
+                v.clear();
+                v.resize(len, 0.0);
+            }
+        }
+        self.a[net.body_count()..].fill(0.0);
+        self.slip.resize(net.frictions.len(), 0.0);
+    }
+
     fn operators(&mut self, net: &Network, mode: &[FrictionMode], h: f64) -> &Operators {
         let mut mask = 0u64;
         for (k, m) in mode.iter().enumerate() {
@@ -183,17 +207,17 @@ fn speed(node: Node, omega: &[f64], driven: &[f64]) -> f64 {
     }
 }
 
-fn accel(node: Node, a: &[f64]) -> f64 {
-    match node {
-        Node::Body(i) => a[i],
-        _ => 0.0,
+/// Speed slots and friction slips from the state's speeds and the driven speeds: after every
+/// change of the speeds.
+fn refresh(net: &Network, state: &NetworkState, driven: &[f64], ws: &mut Workspace) {
+    let n = net.body_count();
+    ws.x[..n].copy_from_slice(&state.omega);
+    ws.x[n] = 0.0;
+    ws.x[n + 1..].copy_from_slice(driven);
+    for (s, &(a, b)) in ws.slip.iter_mut().zip(&ws.slots.friction) {
+        *s = ws.x[a] - ws.x[b];
     }
-}
-
-fn add(node: Node, f: &mut [f64], t: f64) {
-    if let Node::Body(i) = node {
-        f[i] += t;
-    }
+    ws.eps_now = slip_epsilon(&state.omega);
 }
 
 impl NetworkState {
@@ -247,8 +271,8 @@ pub fn step(
 ) {
     let nf = net.frictions.len();
     result.reset(net);
-    ws.f.resize(net.body_count(), 0.0);
-    ws.a.resize(net.body_count(), 0.0);
+    ws.prepare(net);
+    refresh(net, state, inputs.driven_speed, ws);
 
     let mut remaining = h;
     // Each element can lock at most once per step in exact arithmetic; the bound only guards
@@ -264,16 +288,15 @@ pub fn step(
             result.unresolved = true;
         }
         // Earliest lock-up within the remaining time.
-        let eps = slip_epsilon(&state.omega);
+        let eps = ws.eps_now;
         let mut event: Option<(usize, f64)> = None;
         for k in 0..nf {
             if state.mode[k] != FrictionMode::Slipping {
                 continue;
             }
-            let f = &net.frictions[k];
-            let w = speed(f.a, &state.omega, inputs.driven_speed)
-                - speed(f.b, &state.omega, inputs.driven_speed);
-            let dw = accel(f.a, &ws.a) - accel(f.b, &ws.a);
+            let (fa, fb) = ws.slots.friction[k];
+            let w = ws.slip[k];
+            let dw = ws.a[fa] - ws.a[fb];
             if w.abs() > eps && w * dw < 0.0 {
                 let t = -w / dw;
                 if t < remaining && event.is_none_or(|(_, te)| t < te) {
@@ -293,6 +316,7 @@ pub fn step(
             let omega = DVector::from_column_slice(&state.omega);
             let projected = &ops.q * omega;
             state.omega.copy_from_slice(projected.as_slice());
+            refresh(net, state, inputs.driven_speed, ws);
             result.lock_events += 1;
         }
         remaining -= dt;
@@ -315,12 +339,14 @@ pub fn evaluate(
     result: &mut StepResult,
 ) {
     result.reset(net);
-    ws.f.resize(net.body_count(), 0.0);
-    ws.a.resize(net.body_count(), 0.0);
+    ws.prepare(net);
+    refresh(net, state, inputs.driven_speed, ws);
     if !determine_modes(net, state, inputs, h, ws, result) {
         result.unresolved = true;
     }
-    result.acceleration.copy_from_slice(&ws.a);
+    result
+        .acceleration
+        .copy_from_slice(&ws.a[..net.body_count()]);
     finish_outputs(net, state, inputs, ws, result);
 }
 
@@ -351,42 +377,44 @@ impl StepResult {
     }
 }
 
-/// Applied torques (everything but constraint reactions) for a step of length h.
+/// Applied torques (everything but constraint reactions) for a step of length h, into the
+/// torque slots `ws.f` (bodies first; the ground and driven slots collect what is ignored).
 fn applied_torques(
     net: &Network,
     state: &NetworkState,
     inputs: &StepInputs,
     h: f64,
-    f: &mut [f64],
+    ws: &mut Workspace,
 ) {
-    f.copy_from_slice(inputs.torque);
-    for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
-        add(a, f, -inputs.pair_torque[k]);
-        add(b, f, inputs.pair_torque[k]);
+    let n = net.body_count();
+    let f = &mut ws.f;
+    f[..n].copy_from_slice(inputs.torque);
+    f[n..].fill(0.0);
+    for (&(a, b), &t) in ws.slots.pair.iter().zip(inputs.pair_torque) {
+        f[a] += -t;
+        f[b] += t;
     }
-    for (k, c) in net.couplings.iter().enumerate() {
-        let w = speed(c.a, &state.omega, inputs.driven_speed)
-            - speed(c.b, &state.omega, inputs.driven_speed);
+    for (k, (c, &(a, b))) in net.couplings.iter().zip(&ws.slots.coupling).enumerate() {
+        let w = ws.x[a] - ws.x[b];
         // Explicit part of the implicit coupling torque k(φ + h·w) + c·w.
         let t = c.stiffness * (state.twist[k] + h * w) + c.damping * w;
-        add(c.a, f, -t);
-        add(c.b, f, t);
+        f[a] += -t;
+        f[b] += t;
     }
-    let eps = slip_epsilon(&state.omega);
-    for (k, e) in net.frictions.iter().enumerate() {
+    let eps = ws.eps_now;
+    for (k, &(a, b)) in ws.slots.friction.iter().enumerate() {
         if state.mode[k] != FrictionMode::Slipping {
             continue;
         }
-        let w = speed(e.a, &state.omega, inputs.driven_speed)
-            - speed(e.b, &state.omega, inputs.driven_speed);
+        let w = ws.slip[k];
         let s = if w.abs() > eps {
             w.signum()
         } else {
             state.direction[k]
         };
         let t = s * inputs.capacity[k];
-        add(e.a, f, -t);
-        add(e.b, f, t);
+        f[a] += -t;
+        f[b] += t;
     }
 }
 
@@ -400,10 +428,10 @@ fn solve(
     _result: &mut StepResult,
 ) {
     let n = net.body_count();
-    let mut f = std::mem::take(&mut ws.f);
+    applied_torques(net, state, inputs, h, ws);
+    let f = std::mem::take(&mut ws.f);
     let mut a = std::mem::take(&mut ws.a);
     let mut lambda = std::mem::take(&mut ws.lambda);
-    applied_torques(net, state, inputs, h, &mut f);
     let ops = ws.operators(net, &state.mode, h);
     for (ai, row) in a.iter_mut().zip(ops.p_rows.chunks_exact(n)) {
         *ai = row.iter().zip(&f).map(|(x, y)| x * y).sum();
@@ -412,7 +440,7 @@ fn solve(
     for (l, row) in lambda.iter_mut().zip(ops.r_rows.chunks_exact(n)) {
         *l = row.iter().zip(&f).map(|(x, y)| x * y).sum();
     }
-    ws.eps = slip_epsilon(&state.omega);
+    ws.eps = ws.eps_now;
     // Rows of the reactions: the permanent constraints, then the locked elements in order.
     ws.row_of.clear();
     let mut next = net.constraints.len();
@@ -430,21 +458,13 @@ fn solve(
 }
 
 /// Torque element k passes from a to b in the current solution.
-fn element_torque(
-    net: &Network,
-    state: &NetworkState,
-    inputs: &StepInputs,
-    ws: &Workspace,
-    k: usize,
-) -> f64 {
+fn element_torque(state: &NetworkState, inputs: &StepInputs, ws: &Workspace, k: usize) -> f64 {
     match state.mode[k] {
         FrictionMode::Locked => {
             0.0 - ws.lambda[ws.row_of[k]] // (0.0 − x: no negative zero)
         }
         FrictionMode::Slipping => {
-            let e = &net.frictions[k];
-            let w = speed(e.a, &state.omega, inputs.driven_speed)
-                - speed(e.b, &state.omega, inputs.driven_speed);
+            let w = ws.slip[k];
             let s = if w.abs() > ws.eps {
                 w.signum()
             } else {
@@ -465,7 +485,7 @@ fn determine_modes(
     result: &mut StepResult,
 ) -> bool {
     let nf = net.frictions.len();
-    let eps = slip_epsilon(&state.omega);
+    let eps = ws.eps_now;
     // An element with no capacity left is open, even if nothing has moved since it held.
     for k in 0..nf {
         if state.mode[k] == FrictionMode::Locked && inputs.static_capacity[k] <= 0.0 {
@@ -476,7 +496,7 @@ fn determine_modes(
     // Elements at zero slip that can hold are tried locked first.
     for k in 0..nf {
         if state.mode[k] == FrictionMode::Slipping
-            && state.slip(net, k).abs() <= eps
+            && ws.slip[k].abs() <= eps
             && inputs.static_capacity[k] > 0.0
         {
             state.mode[k] = FrictionMode::Locked;
@@ -490,7 +510,7 @@ fn determine_modes(
             if state.mode[k] != FrictionMode::Locked {
                 continue;
             }
-            let t = element_torque(net, state, inputs, ws, k);
+            let t = element_torque(state, inputs, ws, k);
             let cap = inputs.static_capacity[k];
             let excess = t.abs() - cap;
             if excess > 1e-9 * (1.0 + cap) {
@@ -511,14 +531,15 @@ fn determine_modes(
         }
         // 2. An element slipping at zero slip must accelerate in its slip direction (beyond
         //    round-off of the accelerations).
-        let acc_eps = 1e-9 * (1.0 + ws.a.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+        let n = net.body_count();
+        let acc_eps = 1e-9 * (1.0 + ws.a[..n].iter().fold(0.0f64, |m, x| m.max(x.abs())));
         let mut changed = false;
         for k in 0..nf {
-            if state.mode[k] != FrictionMode::Slipping || state.slip(net, k).abs() > eps {
+            if state.mode[k] != FrictionMode::Slipping || ws.slip[k].abs() > eps {
                 continue;
             }
-            let e = &net.frictions[k];
-            let dw = accel(e.a, &ws.a) - accel(e.b, &ws.a);
+            let (fa, fb) = ws.slots.friction[k];
+            let dw = ws.a[fa] - ws.a[fb];
             let dir = state.direction[k];
             if inputs.capacity[k] > 0.0 && dir != 0.0 && dw * dir < -acc_eps {
                 // Friction would reverse the slip it opposes: it cannot slip this way.
@@ -563,30 +584,32 @@ fn advance(
     // Friction torques over this interval (constant) and slips at its start.
     for k in 0..net.frictions.len() {
         if state.mode[k] == FrictionMode::Slipping {
-            let e = &net.frictions[k];
-            let w0 = speed(e.a, &state.omega, d) - speed(e.b, &state.omega, d);
-            let dw = accel(e.a, &ws.a) - accel(e.b, &ws.a);
+            let (fa, fb) = ws.slots.friction[k];
+            let w0 = ws.slip[k];
+            let dw = ws.a[fa] - ws.a[fb];
             let w1 = w0 + dw * dt;
-            let t = element_torque(net, state, inputs, ws, k);
+            let t = element_torque(state, inputs, ws, k);
             // Work of the friction torque against the slip (exact: the slip is linear).
             result.friction_work[k] += t * 0.5 * (w0 + w1) * dt;
         }
     }
-    let mut omega0 = std::mem::take(&mut ws.omega0);
-    omega0.clear();
-    omega0.extend_from_slice(&state.omega);
-    for (i, w0) in omega0.iter().enumerate().take(n) {
+    for i in 0..n {
+        let w0 = state.omega[i];
         state.omega[i] += ws.a[i] * dt;
         result.external_work[i] += inputs.torque[i] * 0.5 * (w0 + state.omega[i]) * dt;
     }
-    for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
-        let w0 = speed(b, &omega0, d) - speed(a, &omega0, d);
-        let w1 = speed(b, &state.omega, d) - speed(a, &state.omega, d);
+    // Speeds at the start of the interval in x0, at its end in x.
+    std::mem::swap(&mut ws.x, &mut ws.x0);
+    refresh(net, state, d, ws);
+    let (x0, x) = (&ws.x0, &ws.x);
+    for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
+        let w0 = x0[b] - x0[a];
+        let w1 = x[b] - x[a];
         result.pair_work[k] += inputs.pair_torque[k] * 0.5 * (w0 + w1) * dt;
     }
-    for (k, c) in net.couplings.iter().enumerate() {
-        let w0 = speed(c.a, &omega0, d) - speed(c.b, &omega0, d);
-        let w1 = speed(c.a, &state.omega, d) - speed(c.b, &state.omega, d);
+    for (k, (c, &(a, b))) in net.couplings.iter().zip(&ws.slots.coupling).enumerate() {
+        let w0 = x0[a] - x0[b];
+        let w1 = x[a] - x[b];
         // Linearly implicit: the torque over the interval is the one at its end.
         // The torque the accelerations were computed with: k·(φ + h·w1) + c·w1.
         let t = c.stiffness * (state.twist[k] + h * w1) + c.damping * w1;
@@ -604,8 +627,7 @@ fn advance(
             result.driven_work[j] -= t * d[j] * dt;
         }
     }
-    result.acceleration.copy_from_slice(&ws.a);
-    ws.omega0 = omega0;
+    result.acceleration.copy_from_slice(&ws.a[..n]);
 }
 
 /// Friction torques at the end of the step: the reactions of locked elements with the modes
@@ -618,7 +640,7 @@ fn finish_outputs(
     result: &mut StepResult,
 ) {
     for k in 0..net.frictions.len() {
-        result.friction_torque[k] = element_torque(net, state, inputs, ws, k);
+        result.friction_torque[k] = element_torque(state, inputs, ws, k);
     }
     for (r, l) in result.constraint_reaction.iter_mut().zip(&ws.lambda) {
         *r = *l;
