@@ -64,7 +64,7 @@ use std::time::{Duration, Instant};
 use fmi::fmi2::binding::{fmi2Boolean, fmi2Integer, fmi2ValueReference};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::{Causality, Fmi2ModelDescription, ScalarVariableElement};
+use fmi::fmi2::schema::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
 use fmi::traits::FmiImport;
 use serde_json::{json, Value as Json};
 
@@ -1217,10 +1217,20 @@ pub fn run_closed_loop(
 }
 
 /// The vehicle-input slots a key-off soak overrides: `iceOn` (Boolean) and the torque
-/// requests (Real), where the wiring drives them.
+/// requests (Real), where the wiring drives them; and the auxiliary load, switched off through
+/// the tunable `battery.auxiliaryPower` where the vehicle declares it so.
 struct KeyOffSlots {
     ice_on: Option<Slot>,
     torques: Vec<Slot>,
+    auxiliary_power: Option<fmi2ValueReference>,
+}
+
+/// Value reference of `battery.auxiliaryPower` if the vehicle declares it tunable.
+fn tunable_auxiliary_power(md: &Fmi2ModelDescription) -> Option<fmi2ValueReference> {
+    md.model_variable_by_name("battery.auxiliaryPower")
+        .ok()
+        .filter(|v| v.variability == Some(Variability::Tunable))
+        .map(|v| v.value_reference)
 }
 
 /// [`run_closed_loop`] with the suite's additions (fixed free inputs, key-off soaks).
@@ -1357,7 +1367,10 @@ pub fn run_closed_loop_with(
             .iter()
             .filter_map(|n| veh_in.slot(n).filter(|s| s.kind == Kind::Real))
             .collect(),
+        auxiliary_power: tunable_auxiliary_power(vmd),
     };
+    // The auxiliary load before a soak, to restore when the key comes back.
+    let mut auxiliary_before_soak: Option<f64> = None;
 
     // --- Loop ----------------------------------------------------------------------------------
     let mut analyzer = Analyzer::new(cycle, h, facts.wheel_body_mass);
@@ -1388,7 +1401,34 @@ pub fn run_closed_loop_with(
         for l in &wiring.to_vehicle {
             veh_in.copy_from(l.to, &ctl_out, l.from);
         }
-        if extras.key_off.iter().any(|&(a, b)| t >= a && t < b) {
+        let key_off = extras.key_off.iter().any(|&(a, b)| t >= a && t < b);
+        if let Some(vr) = key_off_slots.auxiliary_power {
+            // Off when the key goes off, the former value back when it comes on.
+            let change = match (key_off, auxiliary_before_soak) {
+                (true, None) => {
+                    let mut before = [0.0];
+                    veh.get_real(&[vr], &mut before)?;
+                    auxiliary_before_soak = Some(before[0]);
+                    Some(0.0)
+                }
+                (false, Some(before)) => {
+                    auxiliary_before_soak = None;
+                    Some(before)
+                }
+                _ => None,
+            };
+            if let Some(value) = change {
+                veh.set_real(&[vr], &[value]).map_err(|e| {
+                    fmu_error(
+                        format!(
+                            "{vname}: setting battery.auxiliaryPower = {value} at t = {t:.3} s"
+                        ),
+                        e,
+                    )
+                })?;
+            }
+        }
+        if key_off {
             if let Some(s) = key_off_slots.ice_on {
                 veh_in.bools[s.index] = 0;
             }

@@ -508,7 +508,7 @@
       <Real unit="1" min="0.0" max="1.0" start="0.6"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="battery.auxiliaryPower" valueReference="90" description="Electrical load of the auxiliaries (always drawn from the battery)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="battery.auxiliaryPower" valueReference="90" description="Electrical load of the auxiliaries, drawn from the battery (shed as far as the battery cannot supply it); tunable: a new value takes effect at the next step (an air-conditioning load switched on, or 0 for a key-off soak)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="W" min="0.0" max="100000.0" start="400.0"/>
     </ScalarVariable>
     <!-- 91 -->

@@ -102,7 +102,11 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// single ranges cannot and takes the values over for its coming steps, at the moment its
     /// documentation gives (the next step, or the next shift). An error refuses the change:
     /// the FMI layer puts the previous values back, and the model must not have changed.
-    fn parameters_changed(&mut self, values: &Values, log: &mut dyn Log) -> Result<(), String>;
+    /// A model that declares no tunable parameters has nothing to take over (the FMI layer
+    /// refuses a change of a fixed parameter before it gets here).
+    fn parameters_changed(&mut self, _values: &Values, _log: &mut dyn Log) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Checks a model decoded from a serialized FMU state (untrusted bytes) against
     /// `reference`, a model that `initialize` built from the same parameter values: whatever

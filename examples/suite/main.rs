@@ -214,8 +214,8 @@ pub struct CycleResult {
     pub k_spans_both_signs: bool,
     /// Whole-cycle FC of a hot-start run (thermal model only), l/100 km.
     pub hot_fc: Option<f64>,
-    /// Battery energy change over the key-off soaks, Wh (outside every phase: the FMU keeps
-    /// drawing its fixed `battery.auxiliaryPower` while the key is off).
+    /// Battery energy change over the key-off soaks, Wh (outside every phase; the runner
+    /// switches the auxiliary load off where `battery.auxiliaryPower` is tunable).
     pub key_off_delta_e_wh: Option<f64>,
     pub duration: f64,
 }

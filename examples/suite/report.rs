@@ -187,7 +187,7 @@ impl Report<'_> {
             if let Some(e) = c.key_off_delta_e_wh {
                 let _ = writeln!(
                     m,
-                    "\n{}: the battery changed by {e:+.1} Wh during the key-off soak (outside every phase): the vehicle FMU draws its fixed `battery.auxiliaryPower` with the key off too, which a real key-off would not; the next phase starts with that much less charge.",
+                    "\n{}: the battery changed by {e:+.1} Wh during the key-off soak (outside every phase). The runner switches the auxiliary load off for the soak where the vehicle FMU declares `battery.auxiliaryPower` tunable; a vehicle that does not keeps drawing it, and the next phase starts with that much less charge.",
                     c.def.title
                 );
             }

@@ -235,12 +235,16 @@ def test_ftp75_soak_keeps_the_engine_off_and_burns_no_fuel(full_suite):
     assert np.all(np.abs(run["vehicleSpeed"][soak]) < 0.01)
     fuel = run["fuelMass"][soak]
     assert fuel.max() - fuel.min() == 0.0
-    # The FMU still draws battery.auxiliaryPower (a fixed parameter) during the soak: the suite
-    # reports it, and it is the whole battery change of the soak, 600 s of that load at least.
+    # The runner switches the auxiliary load off for the soak (battery.auxiliaryPower is
+    # tunable) and back on after it: no auxiliary energy is drawn with the key off, the battery
+    # keeps its charge (the MG at rest with no torque draws nothing), and bag 3 draws it again.
+    aux = run["energy.auxiliary"]
+    assert aux[soak].max() - aux[soak].min() == 0.0
+    bag3 = t > 1975.0
+    assert aux[bag3][-1] > aux[bag3][0]
     s, _ = full_suite
     ftp = next(c for c in s["cycles"] if c["cycle"] == "ftp75")
-    aux_wh = 400.0 * 600.0 / 3600.0  # default-suv.json: battery.auxiliaryPower 400 W
-    assert -1.2 * aux_wh < ftp["key_off_battery_delta_E_Wh"] <= -aux_wh + 1.0, ftp["key_off_battery_delta_E_Wh"]
+    assert abs(ftp["key_off_battery_delta_E_Wh"]) < 0.5, ftp["key_off_battery_delta_E_Wh"]
 
 
 def test_cold_start_uses_the_thermal_model_when_the_fmu_has_one(full_suite):

@@ -212,7 +212,8 @@ def test_declared_tunables(gearbox_md, hybrid_md, controller_md):
 
     gb = tunable(gearbox_md)
     assert gb == {v.name for v in gearbox_md.modelVariables if v.name.startswith("shift.")}
-    assert tunable(hybrid_md) == {v.name for v in hybrid_md.modelVariables if v.name.startswith("gearbox.shift.")}
+    assert tunable(hybrid_md) == {v.name for v in hybrid_md.modelVariables
+                                  if v.name.startswith("gearbox.shift.")} | {"battery.auxiliaryPower"}
     for md in (gearbox_md, hybrid_md):
         for v in md.modelVariables:
             physical = any(k in v.name for k in ("Teeth", "Inertia", "effectiveRadius", "pistonArea",
@@ -280,3 +281,22 @@ def test_vehicle_shift_calibration_is_tunable_in_step_mode(make_hybrid):
     st = set_status(inst, "gearbox.shift.fillPulseTime", 3.0)
     assert st == fmi2Error
     assert inst.get("gearbox.shift.fillPulseTime") == 0.05
+
+
+def test_vehicle_auxiliary_load_is_tunable_and_key_off_stops_it(make_hybrid):
+    """battery.auxiliaryPower tuned in step mode: the auxiliary energy grows at the new rate
+    from the next step (exactly P·t at standstill, the battery able to supply it), and 0 W
+    (a key-off soak) stops it. A value out of range is refused and the old one stays."""
+    inst = make_hybrid("vehicle-aux")
+    inst.step(0.5)
+    e0 = inst.get("energy.auxiliary")
+    assert e0 == pytest.approx(400.0 * 0.5, rel=1e-9)
+    assert set_status(inst, "battery.auxiliaryPower", 1500.0) == fmi2OK, format_log(inst.log)
+    inst.step(1.0)
+    e1 = inst.get("energy.auxiliary")
+    assert e1 - e0 == pytest.approx(1500.0 * 1.0, rel=1e-9)
+    assert set_status(inst, "battery.auxiliaryPower", 0.0) == fmi2OK, format_log(inst.log)
+    inst.step(2.0)
+    assert inst.get("energy.auxiliary") == e1
+    assert set_status(inst, "battery.auxiliaryPower", -5.0) == fmi2Error
+    assert inst.get("battery.auxiliaryPower") == 0.0

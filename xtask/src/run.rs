@@ -119,41 +119,15 @@ pub fn run(opts: &Options) -> Result<()> {
     dist::dist()?;
 
     util::header("drive cycle (cargo run --release --example drive_cycle)");
-    let mut cmd = util::cargo();
-    cmd.args([
-        "run",
-        "--release",
-        "-p",
-        "powertrain-fmu",
-        "--example",
-        "drive_cycle",
-        "--",
-    ]);
-    cmd.arg("--cycle")
-        .arg(&cycle_path)
-        .arg("--params")
-        .arg(&params)
-        .arg("--out")
-        .arg(&out)
-        .arg("--vehicle")
-        .arg(util::fmu_dir().join("HybridVehicle.fmu"))
-        .arg("--controller")
-        .arg(util::fmu_dir().join("HybridController.fmu"));
+    let mut cmd = closed_loop_example("drive_cycle", &params, &out);
+    cmd.arg("--cycle").arg(&cycle_path);
     if opts.quick {
         cmd.arg("--duration").arg(QUICK_SECONDS.to_string());
     }
     util::run(&mut cmd)?;
 
     util::header("plot (tools/plot_run.py)");
-    util::run(
-        Command::new(&python)
-            .current_dir(&root)
-            .arg("tools/plot_run.py")
-            .arg(&csv)
-            .arg(&png)
-            .arg("--cycle-name")
-            .arg(&cycle_name),
-    )?;
+    plot_run(&python, &csv, &png, &cycle_name)?;
 
     println!();
     println!(
@@ -164,6 +138,44 @@ pub fn run(opts: &Options) -> Result<()> {
     println!("  summary      {}", rel(&summary));
     println!("  plot         {}", rel(&png));
     Ok(())
+}
+
+/// `cargo run --release --example <example> --` with the parameter file, the output folder
+/// and the packaged vehicle and controller FMUs: what the drive-cycle runner and the suite
+/// both take.
+fn closed_loop_example(example: &str, params: &Path, out: &Path) -> Command {
+    let mut cmd = util::cargo();
+    cmd.args([
+        "run",
+        "--release",
+        "-p",
+        "powertrain-fmu",
+        "--example",
+        example,
+        "--",
+    ]);
+    cmd.arg("--params")
+        .arg(params)
+        .arg("--out")
+        .arg(out)
+        .arg("--vehicle")
+        .arg(util::fmu_dir().join("HybridVehicle.fmu"))
+        .arg("--controller")
+        .arg(util::fmu_dir().join("HybridController.fmu"));
+    cmd
+}
+
+/// tools/plot_run.py: the plot of one run's CSV.
+fn plot_run(python: &Path, csv: &Path, png: &Path, cycle_name: &str) -> Result<()> {
+    util::run(
+        Command::new(python)
+            .current_dir(util::project_root())
+            .arg("tools/plot_run.py")
+            .arg(csv)
+            .arg(png)
+            .arg("--cycle-name")
+            .arg(cycle_name),
+    )
 }
 
 /// The cycles of the suite, as examples/suite/cycles.rs names their folders.
@@ -195,24 +207,7 @@ fn suite(opts: &Options) -> Result<()> {
     dist::dist()?;
 
     util::header("evaluation suite (cargo run --release --example suite)");
-    let mut cmd = util::cargo();
-    cmd.args([
-        "run",
-        "--release",
-        "-p",
-        "powertrain-fmu",
-        "--example",
-        "suite",
-        "--",
-    ]);
-    cmd.arg("--params")
-        .arg(&params)
-        .arg("--out")
-        .arg(&out)
-        .arg("--vehicle")
-        .arg(util::fmu_dir().join("HybridVehicle.fmu"))
-        .arg("--controller")
-        .arg(util::fmu_dir().join("HybridController.fmu"));
+    let mut cmd = closed_loop_example("suite", &params, &out);
     if opts.quick {
         cmd.arg("--quick");
     }
@@ -221,15 +216,7 @@ fn suite(opts: &Options) -> Result<()> {
     util::header("plots (tools/plot_run.py per cycle, tools/plot_suite.py overview)");
     for name in SUITE_CYCLES {
         let dir = out.join(name);
-        util::run(
-            Command::new(&python)
-                .current_dir(&root)
-                .arg("tools/plot_run.py")
-                .arg(dir.join("run.csv"))
-                .arg(dir.join("run.png"))
-                .arg("--cycle-name")
-                .arg(name),
-        )?;
+        plot_run(&python, &dir.join("run.csv"), &dir.join("run.png"), name)?;
     }
     let overview = out.join("overview.png");
     util::run(

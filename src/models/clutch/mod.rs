@@ -148,11 +148,6 @@ impl Model for Clutch {
         Ok(model)
     }
 
-    /// The Clutch declares no tunable parameters: nothing can change in step mode.
-    fn parameters_changed(&mut self, _values: &Values, _log: &mut dyn Log) -> Result<(), String> {
-        Ok(())
-    }
-
     fn do_step(
         &mut self,
         values: &mut Values,

@@ -1037,6 +1037,10 @@ impl Model for HybridVehicle {
     fn parameters_changed(&mut self, values: &Values, _log: &mut dyn Log) -> Result<(), String> {
         let settings = read_shift_settings!(values, vars::gearbox, "gearbox.")?;
         self.transmission.tune(settings);
+        // The auxiliary load (its range is checked by the FMI layer) applies from the next
+        // step; the battery parameters are what a restored state is checked against, so the
+        // tuned value lives there.
+        self.battery_params.auxiliary_power = values.real(vars::battery::AUXILIARY_POWER);
         Ok(())
     }
 
