@@ -125,7 +125,7 @@ mod tests {
         assert_eq!(tunables_reach_the_model::<gearbox::Gearbox>(), 25);
         assert_eq!(
             tunables_reach_the_model::<hybrid_vehicle::HybridVehicle>(),
-            25
+            26 // gearbox.shift.* and battery.auxiliaryPower
         );
         assert_eq!(
             tunables_reach_the_model::<hybrid_controller::HybridController>(),
