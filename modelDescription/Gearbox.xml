@@ -1094,7 +1094,7 @@
     </ScalarVariable>
     <!-- 263 -->
     <ScalarVariable name="shift.syncSlipOffset" valueReference="263" description="Power-on downshifts: input speed above the new synchronous speed at which the off-going element holds the input while the oncoming element takes over (it then pulls the input to synchronous and locks) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="50.0" start="5.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="50.0" start="3.0"/>
     </ScalarVariable>
     <!-- 264 -->
     <ScalarVariable name="shift.fillDetectionPressure" valueReference="264" description="Fill phase: chamber pressure of the oncoming element that marks its piston on the plates (the fill is over; checked after the fill pulse, shift.fillHoldTime bounds the wait) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
@@ -1111,6 +1111,14 @@
     <!-- 267 -->
     <ScalarVariable name="shift.pullTorque" valueReference="267" description="Inertia phase: largest input torque the speed controller lets the oncoming element pull the input with (upshifts and coast downshifts), and the help it may give on power-on downshifts at light load (a larger value: quicker shifts, a deeper torque hole) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m" min="0.0" max="2000.0" start="120.0"/>
+    </ScalarVariable>
+    <!-- 268 -->
+    <ScalarVariable name="shift.downshiftTorqueRate" valueReference="268" description="Power-on downshifts: largest rate of the gearbox output torque while the oncoming element takes over (the handover lasts at least the step from the old gear's output torque to the new gear's over this rate, and at least shift.downshiftTorquePhaseTime; 1600 N.m/s is 7 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1600.0"/>
+    </ScalarVariable>
+    <!-- 269 -->
+    <ScalarVariable name="shift.downshiftSyncTime" valueReference="269" description="Power-on downshifts: duration of the smooth step along which the oncoming element brings the input from shift.syncSlipOffset above the new synchronous speed down to it after the handover, so that it locks without a step in output torque (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.001" max="5.0" start="0.1"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -40,6 +40,9 @@
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
@@ -1597,7 +1600,7 @@
     </ScalarVariable>
     <!-- 362 -->
     <ScalarVariable name="gearbox.shift.syncSlipOffset" valueReference="403" description="Power-on downshifts: input speed above the new synchronous speed at which the off-going element holds the input while the oncoming element takes over (it then pulls the input to synchronous and locks) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="50.0" start="5.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="50.0" start="3.0"/>
     </ScalarVariable>
     <!-- 363 -->
     <ScalarVariable name="gearbox.shift.fillDetectionPressure" valueReference="404" description="Fill phase: chamber pressure of the oncoming element that marks its piston on the plates (the fill is over; checked after the fill pulse, shift.fillHoldTime bounds the wait) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
@@ -1774,6 +1777,14 @@
     <!-- 406 -->
     <ScalarVariable name="vehicle.drivenWheelCount" valueReference="479" description="Wheels on the driven axle (their inertia turns with the drivetrain; the others with the vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="10" start="2"/>
+    </ScalarVariable>
+    <!-- 407 -->
+    <ScalarVariable name="gearbox.shift.downshiftTorqueRate" valueReference="408" description="Power-on downshifts: largest rate of the gearbox output torque while the oncoming element takes over (the handover lasts at least the step from the old gear's output torque to the new gear's over this rate, and at least gearbox.shift.downshiftTorquePhaseTime; 1600 N.m/s is 7 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1600.0"/>
+    </ScalarVariable>
+    <!-- 408 -->
+    <ScalarVariable name="gearbox.shift.downshiftSyncTime" valueReference="409" description="Power-on downshifts: duration of the smooth step along which the oncoming element brings the input from gearbox.shift.syncSlipOffset above the new synchronous speed down to it after the handover, so that it locks without a step in output torque (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.001" max="5.0" start="0.1"/>
     </ScalarVariable>
   </ModelVariables>
 

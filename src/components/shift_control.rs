@@ -76,6 +76,12 @@ pub struct ShiftCalibration {
     /// Power-on downshifts: time over which the oncoming capacity ramps to its share of the
     /// load once the input is synchronous [s].
     pub downshift_torque_phase_time: f64,
+    /// Power-on downshifts: largest rate of the gearbox output torque while the oncoming
+    /// element takes over [N·m/s] (the handover ramp lasts at least the torque step over this).
+    pub downshift_torque_rate: f64,
+    /// Power-on downshifts: duration of the smooth step that brings the input from
+    /// `sync_slip_offset` above the new synchronous speed down to it after the handover [s].
+    pub downshift_sync_time: f64,
 }
 
 impl ShiftCalibration {
@@ -183,6 +189,10 @@ struct Transition {
     /// acts on the speed expected `slip_control_look_ahead` ahead.
     last_input_speed: f64,
     input_acceleration: f64,
+    /// Power-on downshifts: input torque the speed controller asked of the elements at the last
+    /// step [N·m] (positive: the off-going element transmits it; negative: the oncoming helps),
+    /// from which its rate limit starts.
+    last_demand: f64,
     /// Currents at the start of the current phase (ramps start from there).
     start_current: [f64; 5],
     /// Currents when the transition began (releases ramp down from there).
@@ -290,6 +300,7 @@ impl ShiftControl {
                 t.time,
                 t.last_input_speed,
                 t.input_acceleration,
+                t.last_demand,
             ];
             if !numbers.iter().all(|x| x.is_finite()) {
                 return Err(
@@ -434,6 +445,8 @@ impl ShiftControl {
             integral: 0.0,
             last_input_speed: fb.input_speed,
             input_acceleration: 0.0,
+            last_demand: fb.drive_torque.abs().max(cal.min_reference_torque)
+                * (1.0 + cal.torque_margin),
             start_current: self.currents,
             initial_current: self.currents,
         });
@@ -464,6 +477,13 @@ impl ShiftControl {
     /// The input speed the speed controller acts on: measured plus look-ahead.
     fn predicted_speed(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
         fb.input_speed + cal.slip_control_look_ahead * tr.input_acceleration
+    }
+
+    /// |Speed ratio| of a driving gear (input over output), at least 1e-6 (0 for the others).
+    fn ratio_of(fb: &Feedback, g: Gear) -> f64 {
+        g.driving_index()
+            .map_or(0.0, |i| fb.ratios[i].abs())
+            .max(1e-6)
     }
 
     /// Synchronous input speeds of the old and the new gear at the measured output speed.
@@ -643,6 +663,26 @@ impl ShiftControl {
         false
     }
 
+    /// Power-on downshift (kickdown).
+    ///
+    /// Why the jerk peaked at the lock (measured on the default vehicle, part load, e.g. 3 → 2
+    /// at an MG torque of 120 N·m from 10 m/s): at part load the drive torque alone cannot raise
+    /// the input by Δω within the trajectory, so the oncoming element helps and pulls the input
+    /// up with the vehicle's energy; the vehicle decelerates (−0.5 m/s² on 3 → 2, −1.45 m/s² on
+    /// 2 → 1). The handover then began on the approach to the new synchronous speed, and the
+    /// oncoming element, given its full share at synchronous, locked within 20–50 ms. Locked, it
+    /// passes whatever the input torque gives, so the output torque jumped from the hole to the
+    /// new gear's in about the valve lag: Δa ≈ 1.1 m/s² (3 → 2) to 2.4 m/s² (2 → 1) through the
+    /// 10 ms jerk filter, 41 and 80 m/s³. The sign change of the help as the input crossed
+    /// synchronous with the oncoming element still pulling made it a step.
+    ///
+    /// So the output torque must come back while the oncoming element still slips forward (input
+    /// above its synchronous speed), where its torque is its capacity, which the control sets:
+    /// the help fades to zero before synchronous; the off-going element holds the input at
+    /// `sync_slip_offset` above it; the oncoming share ramps at `downshift_torque_rate` of output
+    /// torque; then the oncoming element brings the slip to zero along a smooth step over
+    /// `downshift_sync_time`, so that it locks with (almost) no deceleration of the input left:
+    /// no step in output torque at the lock.
     fn downshift(
         &mut self,
         tr: &mut Transition,
@@ -679,18 +719,64 @@ impl ShiftControl {
                     Self::next_phase(tr, Phase::Inertia, &self.currents);
                 }
             }
+            Phase::Inertia
+                if fb.locked[o] && !fb.locked[n] && tr.phase_time < cal.inertia_phase_timeout =>
+            {
+                // Breakaway: the off-going element, filled with a margin above its load, still
+                // holds. Its capacity falls at `downshift_torque_rate` of output torque until
+                // it slips; only then does the trajectory start (the phase time is held at
+                // zero). A speed controller running against a locked element would wind up and
+                // drop the capacity, and with it the output torque, at once at the breakaway.
+                let r_from = Self::ratio_of(fb, tr.from);
+                let since = (tr.time - cal.fill_pulse_time).max(0.0);
+                let u =
+                    t_ref * (1.0 + cal.torque_margin) - cal.downshift_torque_rate / r_from * since;
+                self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
+                tr.last_demand = u;
+                if !tr.filled && fb.chamber_pressure[n] >= cal.fill_detection_pressure {
+                    tr.filled = true;
+                }
+                self.currents[n] = if tr.filled {
+                    fb.maps[n].kiss_current()
+                } else {
+                    cal.fill_hold_current
+                };
+                tr.phase_time = 0.0;
+                tr.integral = 0.0;
+            }
             Phase::Inertia => {
                 // The off-going element lets the engine run up along the smooth step to just
                 // above the new synchronous speed; the oncoming one waits at its kiss point.
                 let x = tr.phase_time / cal.inertia_phase_time;
                 let target = w_from + (w_end - w_from) * smooth_step(x);
-                let e = Self::predicted_speed(fb, tr, cal) - target;
+                let predicted = Self::predicted_speed(fb, tr, cal);
+                let e = predicted - target;
                 let base =
                     t_ref * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x));
                 // Split range: where releasing the off-going element is not enough (a light
                 // load cannot raise the engine speed in time) the oncoming element helps pull
-                // the input up, up to `pull_torque`, at the cost of a deeper torque hole.
-                let u = speed_control(&mut tr.integral, e, h, base, -cal.pull_torque, hi, cal);
+                // the input up, up to `pull_torque`, at the cost of a deeper torque hole. The
+                // help must be gone when the input crosses the oncoming element's synchronous
+                // speed (its torque changes sign there), and it can only fade at
+                // `downshift_torque_rate` of output torque: it is limited to what that rate
+                // takes away in the time the input needs to get there at its present
+                // acceleration. (A slow input leaves it all; it then speeds up and the limit
+                // falls, so the input arrives with hardly any help left.)
+                let to_go = (w_to - predicted).max(0.0);
+                let time_to_sync = to_go / tr.input_acceleration.max(1.0);
+                let fade_rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
+                // A tenth of it stays down to synchronous, so that a light load gets there
+                // against the drag of the open elements (that much changes sign at the crossing).
+                let floor = 0.1 * cal.pull_torque;
+                let help = cal.pull_torque.min(fade_rate * time_to_sync).max(floor);
+                // The demand moves at most at `downshift_torque_rate` of output torque per
+                // second (through the old gear while the off-going element transmits it,
+                // through the new one while the oncoming element helps): the torque hole opens
+                // and closes as a ramp of bounded jerk. The limits narrow to that band, so that
+                // the controller's integral does not wind up against it.
+                let (lo, up) = Self::rate_band(fb, tr, cal, h, -help, hi);
+                let u = speed_control(&mut tr.integral, e, h, base, lo, up, cal);
+                tr.last_demand = u;
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));
                 // Until its fill is detected the oncoming element stays at the fill-hold
                 // current (its piston still moving to the plates), then at its kiss point.
@@ -704,49 +790,92 @@ impl ShiftControl {
                 };
                 self.currents[n] =
                     Self::controlled_current(fb, tr.to, on, (-u).max(0.0)).max(waiting);
-                // Synchronous, or about to be within a valve time constant or so (10 ms).
-                let soon = fb.input_speed + 0.01 * tr.input_acceleration.max(0.0);
-                let synchronous = fb.locked[n] || soon >= w_to - cal.sync_speed_tolerance;
-                if synchronous || tr.phase_time >= cal.inertia_phase_timeout {
+                // The handover starts once the input is past the new synchronous speed by half
+                // the offset: the oncoming element then slips forward and transmits its
+                // capacity. (Locked already: the input crossed synchronous in a single step.)
+                let above = fb.input_speed >= w_to + 0.5 * cal.sync_slip_offset;
+                if fb.locked[n] || above || tr.phase_time >= cal.inertia_phase_timeout {
+                    // The integral carries on: clearing it here would step the off-going
+                    // capacity (and the output torque) at the start of the handover.
                     Self::next_phase(tr, Phase::Torque, &self.currents);
                 }
             }
             Phase::Torque => {
-                // Handover: the oncoming capacity ramps to its share of the load while the
-                // off-going element, still holding the input at the offset above synchronous,
-                // carries only what the oncoming one does not yet take (its feedforward falls
-                // as the oncoming ramp rises). The oncoming element then pulls the input down to
-                // synchronous and locks.
-                // Past the ramp the oncoming capacity keeps rising at the same rate until the
-                // element locks (the statics of a slipping element differ from the locked ones).
-                let y = tr.phase_time / cal.downshift_torque_phase_time;
-                let on_current =
-                    Self::current_for(fb, tr.to, on, t_ref, (1.0 + cal.torque_margin) * y);
-                self.currents[n] = on_current.max(fb.maps[n].kiss_current());
-                // At the synchronous speed the oncoming element gets at once what it must carry,
-                // so that it locks once instead of locking with too little and slipping again.
-                if (fb.input_speed - w_to).abs() < cal.sync_speed_tolerance {
-                    let carry = Self::current_for(fb, tr.to, on, t_ref, 1.0 + cal.torque_margin);
-                    self.currents[n] = self.currents[n].max(carry);
-                }
-                let e = Self::predicted_speed(fb, tr, cal) - w_end;
-                let ff = t_ref * (1.0 - y.min(1.0));
-                let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
-                self.currents[o] = if fb.locked[n] {
-                    fb.maps[o].kiss_current().min(self.currents[o])
+                // Handover, then synchronization.
+                let ramp_time = Self::downshift_ramp_time(fb, tr, cal);
+                let s = tr.phase_time - ramp_time;
+                if s <= 0.0 {
+                    // The oncoming share rises linearly, so that the output torque goes from
+                    // the old gear's to the new gear's at `downshift_torque_rate`; the off-going
+                    // element, speed-controlled, holds the input at the offset and carries
+                    // what the oncoming one does not yet take.
+                    let y = tr.phase_time / ramp_time;
+                    self.currents[n] = Self::controlled_current(fb, tr.to, on, t_ref * y);
+                    let e = Self::predicted_speed(fb, tr, cal) - w_end;
+                    let ff = t_ref * (1.0 - y);
+                    let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
+                    self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
                 } else {
-                    Self::controlled_current(fb, tr.from, off, u)
-                };
+                    // The oncoming element carries the load and brings the input down to
+                    // synchronous along a smooth step (zero slope at the lock): it locks with
+                    // no input deceleration left, so the output torque does not step.
+                    if s - h <= 0.0 {
+                        tr.integral = 0.0;
+                    }
+                    let target = w_end
+                        - cal.sync_slip_offset * smooth_step(s / cal.downshift_sync_time)
+                        - cal.sync_speed_tolerance * smooth_step(s / cal.downshift_sync_time - 1.0);
+                    let e = Self::predicted_speed(fb, tr, cal) - target;
+                    let u = speed_control(&mut tr.integral, e, h, t_ref, 0.0, 2.0 * hi, cal);
+                    self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
+                    self.currents[o] = 0.0;
+                }
                 // Locked: the end phase gives the oncoming element at once the capacity to carry
                 // its share, so that it does not slip again.
-                let handed_over = fb.locked[n];
-                if handed_over || tr.phase_time >= cal.inertia_phase_timeout {
+                if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
             }
             Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
         }
         false
+    }
+
+    /// The band [lo, hi] of the speed controller's demand in this step of a power-on downshift:
+    /// the given limits, narrowed to what `downshift_torque_rate` of output torque allows from
+    /// the last demand (through the old gear for a positive demand, the new one for a negative).
+    fn rate_band(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        h: f64,
+        lo: f64,
+        hi: f64,
+    ) -> (f64, f64) {
+        let (r_from, r_to) = (Self::ratio_of(fb, tr.from), Self::ratio_of(fb, tr.to));
+        // Output torque of a demand, and back (the ratio changes where the demand crosses 0).
+        let out = |x: f64| if x >= 0.0 { x * r_from } else { x * r_to };
+        let back = |y: f64| if y >= 0.0 { y / r_from } else { y / r_to };
+        let d = cal.downshift_torque_rate * h;
+        let last = out(tr.last_demand);
+        let lo = lo.max(back(last - d)).min(hi);
+        (lo, hi.min(back(last + d)).max(lo))
+    }
+
+    /// Duration of the handover ramp of a power-on downshift: the output torque changes from
+    /// what the off-going element transmitted at the end of the inertia phase (the demand,
+    /// through the old gear: the torque hole may not be closed yet) to the new gear's,
+    /// t_ref·|r_to|, at `downshift_torque_rate`, and never quicker than
+    /// `downshift_torque_phase_time`.
+    fn downshift_ramp_time(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        let r = |g: Gear| Self::ratio_of(fb, g);
+        let start = if tr.last_demand >= 0.0 {
+            tr.last_demand * r(tr.from)
+        } else {
+            tr.last_demand * r(tr.to)
+        };
+        let step = (tr.reference_torque * r(tr.to) - start).abs();
+        (step / cal.downshift_torque_rate).max(cal.downshift_torque_phase_time)
     }
 
     fn engagement(&mut self, tr: &mut Transition, cal: &ShiftCalibration, h: f64) -> bool {
@@ -813,9 +942,11 @@ mod tests {
             slip_control_gain: 5.0,
             slip_control_integral_gain: 50.0,
             slip_control_look_ahead: 0.05,
-            sync_slip_offset: 5.0,
+            sync_slip_offset: 3.0,
             fill_detection_pressure: 1.3e5,
             downshift_torque_phase_time: 0.1,
+            downshift_torque_rate: 1600.0,
+            downshift_sync_time: 0.1,
             pull_torque: 120.0,
         }
     }

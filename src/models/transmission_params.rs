@@ -89,6 +89,8 @@ macro_rules! read_shift_settings {
                 fill_detection_pressure: values.real(s::FILL_DETECTION_PRESSURE),
                 downshift_torque_phase_time: values.real(s::DOWNSHIFT_TORQUE_PHASE_TIME),
                 pull_torque: values.real(s::PULL_TORQUE),
+                downshift_torque_rate: values.real(s::DOWNSHIFT_TORQUE_RATE),
+                downshift_sync_time: values.real(s::DOWNSHIFT_SYNC_TIME),
             };
             calibration.validate(prefix)?;
             Ok(ShiftSettings {

@@ -18,11 +18,22 @@ with both open, 100 / 220 - 0.35 = 0.10) and T the torque that can change the in
 * power-on upshift: what the oncoming element may pull with, max(2 (1 + inertiaPhaseMargin)
   max(Te, minReferenceTorque), pullTorque), less the engine torque left after the reduction;
 * power-off upshift: pullTorque plus the engine's drag;
-* power-on downshift: Te plus the oncoming element's help, pullTorque;
+* power-on downshift: Te plus the oncoming element's help, pullTorque. The help builds up and
+  fades at downshiftTorqueRate of output torque (the jerk limit), i.e. at
+  downshiftTorqueRate / |r_to| of input torque: each ramp takes t_help = pullTorque |r_to| /
+  downshiftTorqueRate and gives half the help, so the two miss pullTorque t_help of impulse,
+  which takes another t_ramps = pullTorque t_help / (Te + pullTorque) to make up;
 * coast downshift: pullTorque less the engine's drag.
 
 A controller that follows a smooth trajectory takes longer than the bang-bang t_min: the bound
-used is fill (pulse + hold) + torque phase + end phase + 1.5 t_min, where that exceeds 1.0 s. E.g.
+used is fill (pulse + hold) + torque phase + end phase + 1.5 t_min, where that exceeds 1.0 s; on a
+power-on downshift the torque phase is the handover ramp, the step from the old gear's output
+torque to the new gear's over downshiftTorqueRate (at least downshiftTorquePhaseTime), plus the
+synchronization, downshiftSyncTime, and the help's ramps add t_ramps. E.g. a kickdown 3 -> 2 at
+30 N m from 3000 rpm: dw = 314 (2.14 / 1.48 - 1) = 140 rad/s, t_min = 0.45 x 140 / 150 = 0.42 s,
+t_help = 120 x 2.14 / 1600 = 0.16 s, t_ramps = 120 x 0.16 / 150 = 0.13 s, bound
+0.113 + 0.1 + 0.1 + 0.1 + 1.5 x 0.42 + 0.13 = 1.17 s (measured 1.12 s): the jerk limit on the help
+costs the 0.17 s over 1.0 s. E.g.
 a coast 6 -> 4 at 2500 rpm: dw = 262 (1.156 / 0.677 - 1) = 185 rad/s, T = 120 - 15 = 105 N m,
 t_min = 0.45 x 185 / 105 = 0.79 s: no calibration with pullTorque = 120 N m shifts it in 1.0 s.
 A larger pullTorque buys time with a deeper torque hole.
@@ -82,7 +93,8 @@ def duration_limit(kind: str, a: int, b: int, te: float, rpm: float, md) -> floa
     """1.0 s, or the bound of the module docstring where 1.0 s is out of reach."""
     p = {n: _start(md, f"shift.{n}") for n in [
         "fillPulseTime", "fillHoldTime", "torquePhaseTime", "downshiftTorquePhaseTime", "endTime",
-        "pullTorque", "inertiaPhaseMargin", "torqueReductionFraction", "minReferenceTorque"]}
+        "pullTorque", "inertiaPhaseMargin", "torqueReductionFraction", "minReferenceTorque",
+        "downshiftTorqueRate", "downshiftSyncTime"]}
     dw = rpm * RPM * abs(1.0 - closed_form_ratio(b) / closed_form_ratio(a))
     if kind == "up":
         pull = max(2.0 * (1.0 + p["inertiaPhaseMargin"]) * max(te, p["minReferenceTorque"]), p["pullTorque"])
@@ -91,9 +103,16 @@ def duration_limit(kind: str, a: int, b: int, te: float, rpm: float, md) -> floa
         torque = p["pullTorque"] + abs(te)
     elif kind == "kick":
         torque = te + p["pullTorque"]
+        t_help = p["pullTorque"] * closed_form_ratio(b) / p["downshiftTorqueRate"]
     else:
         torque = p["pullTorque"] - abs(te)
-    handover = p["downshiftTorquePhaseTime"] if kind == "kick" else p["torquePhaseTime"]
+    if kind == "kick":
+        step = te * (closed_form_ratio(b) - closed_form_ratio(a))
+        handover = max(p["downshiftTorquePhaseTime"], step / p["downshiftTorqueRate"])
+        handover += p["downshiftSyncTime"]
+        handover += p["pullTorque"] * t_help / torque  # t_ramps
+    else:
+        handover = p["torquePhaseTime"]
     fixed = p["fillPulseTime"] + p["fillHoldTime"] + handover + p["endTime"]
     return max(MAX_DURATION, fixed + 1.5 * J_IN * dw / torque)
 
@@ -167,9 +186,12 @@ def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):
 # K0, the MG torque as the load) at part load.
 
 UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0), (5, 6, 30.0, 25.0)]
-# 6 -> 5 met the target (9.8 m/s3) until the vehicle's open-clutch drag law and engine warm-up
-# (issue 12) were merged; since then 10.3 m/s3.
-DOWNSHIFTS_PART_LOAD_NOT_MET = [(6, 5, 30.0, 25.0), (3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
+# Power-on downshifts: the output torque comes back as a ramp at shift.downshiftTorqueRate while
+# the oncoming element still slips forward, and it locks along a smooth step (10.3 -> 8.6 m/s3 on
+# 6 -> 5). Not yet met: 3 -> 2 (42 -> 10.25 m/s3) and 4 -> 3 (20 -> 15.2 m/s3); there the peak is
+# where the off-going element breaks away, its torque falling faster than the demand's ramp.
+DOWNSHIFTS_PART_LOAD = [(6, 5, 30.0, 25.0)]
+DOWNSHIFTS_PART_LOAD_NOT_MET = [(3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
 
 
 def hybrid_shift(make_hybrid, a: int, b: int, mg: float, v: float) -> dict:
@@ -194,10 +216,19 @@ def test_part_load_upshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v)
         f"{a} -> {b} at MG {mg} N m, {v} m/s: peak jerk {last['lastShiftPeakJerk']:.1f} m/s3")
 
 
+@pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD, ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD])
+def test_part_load_power_on_downshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v):
+    last = hybrid_shift(make_hybrid, a, b, mg, v)
+    assert last["shiftCount"] == 1 and last["gear"] == b
+    assert last["lastShiftDuration"] <= MAX_DURATION
+    assert not last["lastShiftTieUp"]
+    assert 0.0 < last["lastShiftPeakJerk"] <= MAX_JERK, (
+        f"{a} -> {b} at MG {mg} N m, {v} m/s: peak jerk {last['lastShiftPeakJerk']:.1f} m/s3")
+
+
 @pytest.mark.xfail(strict=True, reason=(
-    "not met: at the lock of the oncoming element the output torque returns to the new gear's "
-    "within about 50 ms (measured 10.3, 42 and 20 m/s3 for 6->5, 3->2 and 4->3); a slower "
-    "torque rise after the lock is open"))
+    "not met: measured 10.25 (3->2) and 15.2 m/s3 (4->3); the peak is where the off-going element "
+    "breaks away, its torque falling faster than the rate-limited demand"))
 @pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_NOT_MET,
                          ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_NOT_MET])
 def test_part_load_power_on_downshift_jerk_not_yet_met(make_hybrid, a, b, mg, v):
