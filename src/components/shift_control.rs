@@ -3,7 +3,8 @@
 //!
 //! On a new demanded gear the control runs one transition at a time:
 //!
-//! * **Oncoming-controlled shifts** — power-on and power-off upshifts, coast downshifts:
+//! * **Oncoming-controlled shifts** — power-on upshifts, coast downshifts, and power-off
+//!   upshifts whose input torque is within `power_on_threshold` of zero:
 //!   *fill* — a current pulse fills the oncoming element, then a lower current holds it until
 //!   the fill is detected (the chamber pressure reaches `fill_detection_pressure`: once the
 //!   piston rests on the plates the flow stops and the chamber pressure rises to the valve
@@ -15,13 +16,22 @@
 //!   new synchronous speed over `inertia_phase_time`; in power-on upshifts a torque reduction
 //!   is asked of the engine; it ends when the oncoming element locks; *end* — the oncoming
 //!   pressure ramps to the hold level.
-//! * **Power-on downshift** (kickdown): fill while the off-going element is brought to just
+//! * **Off-going-controlled shifts** — power-on downshifts (kickdown) and coast upshifts
+//!   (input torque below −`power_on_threshold`), where the load itself drives the input towards
+//!   the new synchronous speed (up in a kickdown, down in a coast upshift), so that only the
+//!   off-going element can hold it back; a coast upshift runs as the mirror image of the
+//!   kickdown below. (Run oncoming-first, a coast upshift at high coast torque let the input
+//!   fall to synchronous during the torque phase, before the oncoming element could carry the
+//!   load: it locked, slipped and locked again, 19 shifts of the map.)
+//!   Kickdown: fill while the off-going element is brought to just
 //!   above its share of the load; *inertia phase* — the off-going capacity is set by the PI
 //!   controller so that the engine speed rises along the target trajectory to the new
 //!   synchronous speed plus `sync_slip_offset`; *torque phase* — the oncoming capacity ramps
-//!   up while the off-going element, still speed-controlled, lets go of exactly what the
-//!   oncoming one takes over (no tie-up; the engine held above the new synchronous speed cannot
-//!   flare); the oncoming element pulls the engine down to synchronous and locks, once; *end*.
+//!   up at `downshift_torque_rate` of output torque while the off-going element, still
+//!   speed-controlled, lets go of exactly what the oncoming one takes over (no tie-up; the
+//!   engine held above the new synchronous speed cannot flare); the oncoming element then
+//!   brings the engine down to synchronous along a smooth step over `downshift_sync_time` and
+//!   locks, once, without a step in output torque; *end*.
 //! * **Engagement** (from or to neutral, the transmission lock, reverse): elements not wanted
 //!   are released and the wanted ones are filled and ramped up.
 //!
@@ -114,9 +124,11 @@ pub enum Phase {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 enum Kind {
-    /// The oncoming element controls the speed change: upshifts and coast downshifts.
+    /// The oncoming element controls the speed change: power-on (and light coast) upshifts and
+    /// coast downshifts.
     Upshift,
-    PowerOnDownshift,
+    /// The off-going element controls it: power-on downshifts and coast upshifts.
+    OffgoingControlled,
     Engagement,
 }
 
@@ -387,7 +399,7 @@ impl ShiftControl {
         self.step_phase = tr.phase;
         let done = match tr.kind {
             Kind::Upshift => self.upshift(&mut tr, fb, cal, h),
-            Kind::PowerOnDownshift => self.downshift(&mut tr, fb, cal, h),
+            Kind::OffgoingControlled => self.downshift(&mut tr, fb, cal, h),
             Kind::Engagement => self.engagement(&mut tr, cal, h),
         };
         if done {
@@ -422,10 +434,14 @@ impl ShiftControl {
         let power_on = fb.drive_torque > cal.power_on_threshold;
         let kind = if driving(from) && driving(to) && swap.count_ones() == 2 {
             let upshift = ratio_down(to) > ratio_down(from);
-            if upshift || !power_on {
-                Kind::Upshift
+            // The element that lets go controls the speed change where the load drives the
+            // input towards the new gear's speed: power-on downshifts, and coast upshifts whose
+            // coast torque pulls the input down (the oncoming element could only speed that up).
+            let coast = fb.drive_torque < -cal.power_on_threshold;
+            if (upshift && coast) || (!upshift && power_on) {
+                Kind::OffgoingControlled
             } else {
-                Kind::PowerOnDownshift
+                Kind::Upshift
             }
         } else {
             Kind::Engagement
@@ -663,7 +679,8 @@ impl ShiftControl {
         false
     }
 
-    /// Power-on downshift (kickdown).
+    /// Off-going-controlled shift: power-on downshift (kickdown), and its mirror image, the
+    /// coast upshift (`d` = −1 below: the input falls, the coast torque pulls it down).
     ///
     /// Why the jerk peaked at the lock (measured on the default vehicle, part load, e.g. 3 → 2
     /// at an MG torque of 120 N·m from 10 m/s): at part load the drive torque alone cannot raise
@@ -697,7 +714,11 @@ impl ShiftControl {
         let (o, n) = (off.index(), on.index());
         let t_ref = tr.reference_torque;
         let (w_from, w_to) = Self::synchronous(fb, tr);
-        let w_end = w_to + cal.sync_slip_offset;
+        // The direction the input speed moves: up in a power-on downshift, down in a coast
+        // upshift (its mirror image: the coast torque pulls the input down, the off-going
+        // element holds it back). Speeds and errors below are taken along it.
+        let d = if w_to >= w_from { 1.0 } else { -1.0 };
+        let w_end = w_to + d * cal.sync_slip_offset;
         let hi = t_ref * (1.0 + cal.torque_margin);
         match tr.phase {
             Phase::Fill => {
@@ -750,7 +771,7 @@ impl ShiftControl {
                 let x = tr.phase_time / cal.inertia_phase_time;
                 let target = w_from + (w_end - w_from) * smooth_step(x);
                 let predicted = Self::predicted_speed(fb, tr, cal);
-                let e = predicted - target;
+                let e = d * (predicted - target);
                 let base =
                     t_ref * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x));
                 // Split range: where releasing the off-going element is not enough (a light
@@ -762,8 +783,8 @@ impl ShiftControl {
                 // takes away in the time the input needs to get there at its present
                 // acceleration. (A slow input leaves it all; it then speeds up and the limit
                 // falls, so the input arrives with hardly any help left.)
-                let to_go = (w_to - predicted).max(0.0);
-                let time_to_sync = to_go / tr.input_acceleration.max(1.0);
+                let to_go = (d * (w_to - predicted)).max(0.0);
+                let time_to_sync = to_go / (d * tr.input_acceleration).max(1.0);
                 let fade_rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
                 // A tenth of it stays down to synchronous, so that a light load gets there
                 // against the drag of the open elements (that much changes sign at the crossing).
@@ -793,7 +814,7 @@ impl ShiftControl {
                 // The handover starts once the input is past the new synchronous speed by half
                 // the offset: the oncoming element then slips forward and transmits its
                 // capacity. (Locked already: the input crossed synchronous in a single step.)
-                let above = fb.input_speed >= w_to + 0.5 * cal.sync_slip_offset;
+                let above = d * (fb.input_speed - w_to) >= 0.5 * cal.sync_slip_offset;
                 if fb.locked[n] || above || tr.phase_time >= cal.inertia_phase_timeout {
                     // The integral carries on: clearing it here would step the off-going
                     // capacity (and the output torque) at the start of the handover.
@@ -811,7 +832,7 @@ impl ShiftControl {
                     // what the oncoming one does not yet take.
                     let y = tr.phase_time / ramp_time;
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, t_ref * y);
-                    let e = Self::predicted_speed(fb, tr, cal) - w_end;
+                    let e = d * (Self::predicted_speed(fb, tr, cal) - w_end);
                     let ff = t_ref * (1.0 - y);
                     let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
                     self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
@@ -823,9 +844,10 @@ impl ShiftControl {
                         tr.integral = 0.0;
                     }
                     let target = w_end
-                        - cal.sync_slip_offset * smooth_step(s / cal.downshift_sync_time)
-                        - cal.sync_speed_tolerance * smooth_step(s / cal.downshift_sync_time - 1.0);
-                    let e = Self::predicted_speed(fb, tr, cal) - target;
+                        - d * cal.sync_slip_offset * smooth_step(s / cal.downshift_sync_time)
+                        - d * cal.sync_speed_tolerance
+                            * smooth_step(s / cal.downshift_sync_time - 1.0);
+                    let e = d * (Self::predicted_speed(fb, tr, cal) - target);
                     let u = speed_control(&mut tr.integral, e, h, t_ref, 0.0, 2.0 * hi, cal);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
                     self.currents[o] = 0.0;

@@ -122,10 +122,10 @@ mod tests {
     #[test]
     fn every_tunable_parameter_reaches_its_model() {
         assert_eq!(tunables_reach_the_model::<clutch::Clutch>(), 0);
-        assert_eq!(tunables_reach_the_model::<gearbox::Gearbox>(), 25);
+        assert_eq!(tunables_reach_the_model::<gearbox::Gearbox>(), 27);
         assert_eq!(
             tunables_reach_the_model::<hybrid_vehicle::HybridVehicle>(),
-            25
+            27
         );
         assert_eq!(
             tunables_reach_the_model::<hybrid_controller::HybridController>(),
