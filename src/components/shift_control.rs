@@ -999,6 +999,65 @@ mod tests {
         }
     }
 
+    /// A power-on 2 → 1 downshift in progress, the controller's last demand `last` [N·m].
+    fn kickdown(last: f64) -> Transition {
+        Transition {
+            kind: Kind::OffgoingControlled,
+            from: Gear::Forward(2),
+            to: Gear::Forward(1),
+            offgoing: Some(Element::B1),
+            oncoming: Some(Element::B2),
+            phase: Phase::Inertia,
+            phase_time: 0.0,
+            time: 0.0,
+            reference_torque: 100.0,
+            power_on: true,
+            filled: true,
+            integral: 0.0,
+            last_input_speed: 0.0,
+            input_acceleration: 0.0,
+            last_demand: last,
+            start_current: [0.0; 5],
+            initial_current: [0.0; 5],
+        }
+    }
+
+    #[test]
+    fn demand_moves_at_the_output_torque_rate_through_the_gear_it_acts_in() {
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let fb = feedback(&maps, &factors, 1e5, 214.0);
+        // 1600 N·m/s for 1 ms is 1.6 N·m of output torque: through 2nd (2.14) while the
+        // off-going element transmits the demand.
+        let (lo, hi) = ShiftControl::rate_band(&fb, &kickdown(50.0), &cal, 1e-3, -120.0, 120.0);
+        assert!((lo - (50.0 - 1.6 / 2.14)).abs() < 1e-12, "{lo}");
+        assert!((hi - (50.0 + 1.6 / 2.14)).abs() < 1e-12, "{hi}");
+        // Crossing zero, the rest of the step acts through 1st (3.53), the helping element's.
+        let last = 0.5 / 2.14;
+        let (lo, _) = ShiftControl::rate_band(&fb, &kickdown(last), &cal, 1e-3, -120.0, 120.0);
+        assert!((lo - (0.5 - 1.6) / 3.53).abs() < 1e-12, "{lo}");
+        // The given limits still bound it.
+        let (lo, hi) = ShiftControl::rate_band(&fb, &kickdown(50.0), &cal, 1e-3, -120.0, 49.9);
+        assert_eq!(hi, 49.9);
+        assert!(lo <= hi);
+    }
+
+    #[test]
+    fn handover_ramp_lasts_the_output_torque_step_over_the_rate() {
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let fb = feedback(&maps, &factors, 1e5, 214.0);
+        // The off-going element carried all 100 N·m in 2nd: the step to 1st is 100 (3.53 − 2.14)
+        // = 139 N·m, 0.087 s at 1600 N·m/s, so the shortest handover, 0.1 s, applies.
+        let t = ShiftControl::downshift_ramp_time(&fb, &kickdown(100.0), &cal);
+        assert!((t - 0.1).abs() < 1e-12, "{t}");
+        // Nothing carried (the torque hole still open): 353 N·m at 1600 N·m/s.
+        let t = ShiftControl::downshift_ramp_time(&fb, &kickdown(0.0), &cal);
+        assert!((t - 353.0 / 1600.0).abs() < 1e-12, "{t}");
+    }
+
     #[test]
     fn the_trajectory_must_end_before_the_timeout() {
         let mut cal = calibration();
