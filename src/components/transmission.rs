@@ -236,9 +236,15 @@ impl Transmission {
     }
 
     /// The driving gear whose elements are all locked, if exactly one is.
-    pub fn locked_gear(&self, net: &Network, state: &NetworkState) -> Option<Gear> {
-        let (locked, _) = self.feedback(net, state);
-        let mask = (0..5).fold(0u8, |m, i| if locked[i] { m | 1 << i } else { m });
+    pub fn locked_gear(&self, state: &NetworkState) -> Option<Gear> {
+        // (Only the modes: the slips `feedback` also computes are not needed here.)
+        let mask = (0..5).fold(0u8, |m, i| {
+            if state.mode[self.train.element[i]] == FrictionMode::Locked {
+                m | 1 << i
+            } else {
+                m
+            }
+        });
         let mut found = Gear::DRIVING
             .iter()
             .filter(|g| g.elements() & mask == g.elements());
@@ -249,8 +255,8 @@ impl Transmission {
     }
 
     /// The gear for the `gear` output: the locked one, during a shift the one being left.
-    pub fn gear_number(&self, net: &Network, state: &NetworkState) -> i32 {
-        self.locked_gear(net, state)
+    pub fn gear_number(&self, state: &NetworkState) -> i32 {
+        self.locked_gear(state)
             .map(Gear::number)
             .unwrap_or(match self.control.source() {
                 Some(g) => g.number(),
@@ -291,8 +297,8 @@ impl Transmission {
     }
 
     /// Call once after the initial network evaluation.
-    pub fn start(&mut self, net: &Network, state: &NetworkState, output_torque: f64) {
-        self.last_gear = self.locked_gear(net, state).map_or(0, Gear::number);
+    pub fn start(&mut self, state: &NetworkState, output_torque: f64) {
+        self.last_gear = self.locked_gear(state).map_or(0, Gear::number);
         self.monitor = ShiftMonitor::new(output_torque);
     }
 
@@ -350,7 +356,6 @@ impl Transmission {
     #[allow(clippy::too_many_arguments)]
     pub fn after_network_step(
         &mut self,
-        net: &Network,
         state: &NetworkState,
         modes_before: &[FrictionMode],
         result: &StepResult,
@@ -427,7 +432,7 @@ impl Transmission {
                 q.flare
             );
         }
-        let gear = self.locked_gear(net, state).map_or(0, Gear::number);
+        let gear = self.locked_gear(state).map_or(0, Gear::number);
         if gear != self.last_gear {
             log_event!(log, "t = {t_end:.4} s: gear {gear} engaged");
             self.last_gear = gear;

@@ -115,7 +115,7 @@ impl Gearbox {
         let (r, tr) = (&self.result, &self.transmission);
         values.set_real(vars::INPUT_TORQUE, r.coupling_torque[self.input_coupling]);
         values.set_real(vars::OUTPUT_TORQUE, r.coupling_torque[self.output_coupling]);
-        values.set_integer(vars::GEAR, tr.gear_number(&self.net, &self.state));
+        values.set_integer(vars::GEAR, tr.gear_number(&self.state));
         values.set_boolean(
             vars::SHIFT_ACTIVE,
             !tr.external_valves && tr.control.active(),
@@ -205,7 +205,6 @@ impl Gearbox {
         }
         let r = &self.result;
         let friction = self.transmission.after_network_step(
-            &self.net,
             &self.state,
             &modes_before,
             r,
@@ -336,14 +335,13 @@ impl Model for Gearbox {
             &mut model.result,
         );
         model.transmission.start(
-            &model.net,
             &model.state,
             model.result.coupling_torque[output_coupling],
         );
         log_event!(
             log,
             "start: gear {} engaged",
-            model.transmission.gear_number(&model.net, &model.state)
+            model.transmission.gear_number(&model.state)
         );
         model.write_outputs(values);
         Ok(model)

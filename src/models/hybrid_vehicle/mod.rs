@@ -523,7 +523,6 @@ impl HybridVehicle {
         let w = self.b.vehicle;
         let acceleration = (self.state.omega[w] - omega0[w]) / h * self.vehicle.wheel_radius;
         let gearbox_friction = self.transmission.after_network_step(
-            &self.net,
             &self.state,
             &modes_before,
             &self.result,
@@ -627,7 +626,7 @@ impl HybridVehicle {
         values.set_real(vars::GEARBOX_INPUT_SPEED, w[b.carrier]);
         values.set_real(vars::GEARBOX_OUTPUT_SPEED, w[b.gearbox_output]);
         let tr = &self.transmission;
-        values.set_integer(vars::GEAR, tr.gear_number(&self.net, &self.state));
+        values.set_integer(vars::GEAR, tr.gear_number(&self.state));
         values.set_boolean(
             vars::SHIFT_ACTIVE,
             !tr.external_valves && tr.control.active(),
@@ -1015,11 +1014,11 @@ impl Model for HybridVehicle {
         let output_torque = model.output_torque();
         model
             .transmission
-            .start(&model.net, &model.state, output_torque);
+            .start(&model.state, output_torque);
         log_event!(
             log,
             "start: gear {}, K0 {}, vehicle at {:.2} m/s",
-            model.transmission.gear_number(&model.net, &model.state),
+            model.transmission.gear_number(&model.state),
             if model.state.mode[e.k0] == FrictionMode::Locked {
                 "locked"
             } else {
