@@ -16,6 +16,16 @@
 //!    An element locks only where its slip reaches zero and unlocks only when its reaction
 //!    exceeds its static capacity: no chattering.
 //!
+//! 3. **Loss pairs.** An internal torque pair whose torque opposes its relative speed at the
+//!    start of the step is a loss (a gear mesh loss evaluated at the start speeds). It acts
+//!    only while the motion it opposes lasts: where that relative speed reaches zero inside the
+//!    step, the step is split there too (exactly, the speed being linear) and the pair's torque
+//!    is zero for the rest of the step. On every sub-interval a loss pair's torque is constant
+//!    and its relative speed keeps the sign it opposes, so its work is never positive: the
+//!    losses are dissipative by construction, also when a drivetrain oscillation reverses a
+//!    mesh inside a step. Pairs that drive their relative motion (the part of a drag law below
+//!    its linear drag) act over the whole step.
+//!
 //! Work is accounted exactly for the discrete trajectory: friction work per element, work of
 //! the external torques per body, and work into each coupling.
 
@@ -105,6 +115,10 @@ pub struct Workspace {
     a: Vec<f64>,
     lambda: Vec<f64>,
     omega0: Vec<f64>,
+    /// The pair torques acting in the current sub-interval (a loss pair's falls to zero where
+    /// the motion it opposes stops), and which pairs are losses in this step.
+    pair: Vec<f64>,
+    loss_pair: Vec<bool>,
     /// Numerical zero of slip speeds for the current speeds (set by `solve`).
     eps: f64,
 }
@@ -246,17 +260,21 @@ pub fn step(
     result: &mut StepResult,
 ) {
     let nf = net.frictions.len();
+    let np = net.torque_pairs.len();
     result.reset(net);
     ws.f.resize(net.body_count(), 0.0);
     ws.a.resize(net.body_count(), 0.0);
+    start_pairs(net, state, inputs, ws);
 
     let mut remaining = h;
-    // Each element can lock at most once per step in exact arithmetic; the bound only guards
-    // against round-off loops.
-    for _ in 0..(2 * nf + 2) {
+    // Each element can lock, and each loss pair stop, at most once per step in exact
+    // arithmetic; the bound only guards against round-off loops.
+    for _ in 0..(2 * (nf + np) + 2) {
         if remaining <= 0.0 {
             break;
         }
+        // A loss pair whose motion has stopped (or reversed by a lock-up projection) stops.
+        stop_pairs(net, state, inputs, ws);
         // The couplings' implicit terms always assume the full sub-step h, also for the rest of
         // a sub-step after an event: one set of operators per mode set (no recomputation at
         // every event), and accelerations, event times and work stay consistent.
@@ -265,7 +283,7 @@ pub fn step(
         }
         // Earliest lock-up within the remaining time.
         let eps = slip_epsilon(&state.omega);
-        let mut event: Option<(usize, f64)> = None;
+        let mut event: Option<(Event, f64)> = None;
         for k in 0..nf {
             if state.mode[k] != FrictionMode::Slipping {
                 continue;
@@ -277,7 +295,22 @@ pub fn step(
             if w.abs() > eps && w * dw < 0.0 {
                 let t = -w / dw;
                 if t < remaining && event.is_none_or(|(_, te)| t < te) {
-                    event = Some((k, t));
+                    event = Some((Event::Lock(k), t));
+                }
+            }
+        }
+        // Earliest stop of a loss pair's relative motion.
+        for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
+            if !ws.loss_pair[k] || ws.pair[k] == 0.0 {
+                continue;
+            }
+            let w = speed(b, &state.omega, inputs.driven_speed)
+                - speed(a, &state.omega, inputs.driven_speed);
+            let dw = accel(b, &ws.a) - accel(a, &ws.a);
+            if w * dw < 0.0 {
+                let t = -w / dw;
+                if t < remaining && event.is_none_or(|(_, te)| t < te) {
+                    event = Some((Event::PairStop(k), t));
                 }
             }
         }
@@ -286,7 +319,10 @@ pub fn step(
             None => remaining,
         };
         advance(net, state, inputs, dt, h, ws, result);
-        if let Some((k, _)) = event {
+        if let Some((Event::PairStop(k), _)) = event {
+            ws.pair[k] = 0.0;
+        }
+        if let Some((Event::Lock(k), _)) = event {
             // The slip of k has reached zero: lock it, removing round-off from the speeds.
             state.mode[k] = FrictionMode::Locked;
             let ops = ws.operators(net, &state.mode, h);
@@ -317,11 +353,47 @@ pub fn evaluate(
     result.reset(net);
     ws.f.resize(net.body_count(), 0.0);
     ws.a.resize(net.body_count(), 0.0);
+    start_pairs(net, state, inputs, ws);
     if !determine_modes(net, state, inputs, h, ws, result) {
         result.unresolved = true;
     }
     result.acceleration.copy_from_slice(&ws.a);
     finish_outputs(net, state, inputs, ws, result);
+}
+
+/// What ends a sub-interval early.
+#[derive(Debug, Clone, Copy)]
+enum Event {
+    /// A slipping element's slip reaches zero.
+    Lock(usize),
+    /// The relative motion a loss pair opposes stops.
+    PairStop(usize),
+}
+
+/// The pair torques of a new step, and which of them are losses: those opposing the relative
+/// speed of their pair at the start of the step.
+fn start_pairs(net: &Network, state: &NetworkState, inputs: &StepInputs, ws: &mut Workspace) {
+    ws.pair.clear();
+    ws.pair.extend_from_slice(inputs.pair_torque);
+    ws.loss_pair.clear();
+    for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
+        let w = speed(b, &state.omega, inputs.driven_speed)
+            - speed(a, &state.omega, inputs.driven_speed);
+        ws.loss_pair.push(ws.pair[k] * w < 0.0);
+    }
+}
+
+/// A loss pair stops acting once the relative speed it opposes is zero or has reversed.
+fn stop_pairs(net: &Network, state: &NetworkState, inputs: &StepInputs, ws: &mut Workspace) {
+    for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
+        if ws.loss_pair[k] && ws.pair[k] != 0.0 {
+            let w = speed(b, &state.omega, inputs.driven_speed)
+                - speed(a, &state.omega, inputs.driven_speed);
+            if ws.pair[k] * w >= 0.0 {
+                ws.pair[k] = 0.0;
+            }
+        }
+    }
 }
 
 impl StepResult {
@@ -356,13 +428,14 @@ fn applied_torques(
     net: &Network,
     state: &NetworkState,
     inputs: &StepInputs,
+    pair: &[f64],
     h: f64,
     f: &mut [f64],
 ) {
     f.copy_from_slice(inputs.torque);
     for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
-        add(a, f, -inputs.pair_torque[k]);
-        add(b, f, inputs.pair_torque[k]);
+        add(a, f, -pair[k]);
+        add(b, f, pair[k]);
     }
     for (k, c) in net.couplings.iter().enumerate() {
         let w = speed(c.a, &state.omega, inputs.driven_speed)
@@ -403,7 +476,7 @@ fn solve(
     let mut f = std::mem::take(&mut ws.f);
     let mut a = std::mem::take(&mut ws.a);
     let mut lambda = std::mem::take(&mut ws.lambda);
-    applied_torques(net, state, inputs, h, &mut f);
+    applied_torques(net, state, inputs, &ws.pair, h, &mut f);
     let ops = ws.operators(net, &state.mode, h);
     for (ai, row) in a.iter_mut().zip(ops.p_rows.chunks_exact(n)) {
         *ai = row.iter().zip(&f).map(|(x, y)| x * y).sum();
@@ -582,14 +655,22 @@ fn advance(
     for (k, &(a, b)) in net.torque_pairs.iter().enumerate() {
         let w0 = speed(b, &omega0, d) - speed(a, &omega0, d);
         let w1 = speed(b, &state.omega, d) - speed(a, &state.omega, d);
-        result.pair_work[k] += inputs.pair_torque[k] * 0.5 * (w0 + w1) * dt;
+        result.pair_work[k] += ws.pair[k] * 0.5 * (w0 + w1) * dt;
     }
     for (k, c) in net.couplings.iter().enumerate() {
         let w0 = speed(c.a, &omega0, d) - speed(c.b, &omega0, d);
         let w1 = speed(c.a, &state.omega, d) - speed(c.b, &state.omega, d);
-        // Linearly implicit: the torque over the interval is the one at its end.
-        // The torque the accelerations were computed with: k·(φ + h·w1) + c·w1.
-        let t = c.stiffness * (state.twist[k] + h * w1) + c.damping * w1;
+        // Linearly implicit: the torque the accelerations were computed with is
+        // k·(φ + h·w_h) + c·w_h, w_h = w0 + h·ẇ the slip speed at the end of the full sub-step
+        // h the operators assume. Over a full interval that is w1; over the part of a step
+        // before an event it is not, and taking w1 there would make the coupling's work differ
+        // from what it did to the bodies (the kinetic energy would not balance).
+        let w_h = if dt == h {
+            w1
+        } else {
+            w0 + h * (accel(c.a, &ws.a) - accel(c.b, &ws.a))
+        };
+        let t = c.stiffness * (state.twist[k] + h * w_h) + c.damping * w_h;
         let phi1 = state.twist[k] + dt * w1;
         state.twist[k] = phi1;
         result.coupling_torque[k] = t;

@@ -283,3 +283,81 @@ fn coupling_spring_oscillates_at_its_natural_frequency_and_balances_energy() {
     let e1 = run.state.kinetic_energy(&run.net);
     assert!((e0 - e1 - work).abs() < 1e-9 * e0);
 }
+
+/// A body on a stiff spring to ground, with a loss pair to ground whose torque is the mesh-loss
+/// law evaluated at the start of each step (like the gear mesh losses): the oscillation reverses
+/// the speed inside steps. The pair never does positive work, and the energy it takes is the
+/// kinetic energy the body loses (minus the spring's), exactly.
+#[test]
+fn loss_pair_never_does_positive_work_when_the_motion_reverses_inside_a_step() {
+    let (j, k, c) = (0.05, 2.0e4, 0.3);
+    let mut net = Network::new();
+    let a = net.body(j);
+    net.coupling(a, Node::Ground, k, 0.0);
+    net.torque_pair(Node::Ground, a);
+    let mut run = Run::new(net, vec![2.0]);
+    let h = 1e-3; // period 2π·sqrt(J/k) = 9.9 ms: a reversal every 5 steps
+    let e0 = run.state.kinetic_energy(&run.net);
+    let (mut loss, mut coupling, mut reversals) = (0.0, 0.0, 0);
+    for _ in 0..400 {
+        let w0 = run.state.omega[0];
+        let pair = [crate::components::mesh_loss::mesh_loss_torque(1.0 - c, 1.0, w0)];
+        let inputs = StepInputs {
+            torque: &[0.0],
+            driven_speed: &[],
+            capacity: &[],
+            static_capacity: &[],
+            pair_torque: &pair,
+        };
+        solver::step(
+            &run.net,
+            &mut run.state,
+            &inputs,
+            h,
+            &mut run.ws,
+            &mut run.result,
+        );
+        if w0 * run.state.omega[0] < 0.0 {
+            reversals += 1;
+        }
+        let work = run.result.pair_work[0];
+        assert!(work <= 0.0, "pair work {work} J");
+        loss -= work;
+        coupling += run.result.coupling_work[0];
+    }
+    assert!(reversals > 50, "{reversals} reversals");
+    assert!(loss > 0.0);
+    let e1 = run.state.kinetic_energy(&run.net);
+    assert!((e0 - e1 - loss - coupling).abs() < 1e-12 * e0);
+}
+
+/// In steady motion a loss pair acts over the whole step: its work is T·Δω·h exactly.
+#[test]
+fn loss_pair_takes_its_full_loss_in_steady_motion() {
+    let mut net = Network::new();
+    let a = net.body(0.1);
+    let b = net.body(0.2);
+    net.torque_pair(a, b);
+    let mut run = Run::new(net, vec![0.0, 100.0]);
+    // −T on a, +T on b: T = −2 opposes ω_b − ω_a = 100 (and slows it by 2·(1/0.1 + 1/0.2)·h).
+    let inputs = StepInputs {
+        torque: &[0.0, 0.0],
+        driven_speed: &[],
+        capacity: &[],
+        static_capacity: &[],
+        pair_torque: &[-2.0],
+    };
+    let h = 1e-3;
+    solver::step(
+        &run.net,
+        &mut run.state,
+        &inputs,
+        h,
+        &mut run.ws,
+        &mut run.result,
+    );
+    let w1 = 100.0 - 2.0 * (1.0 / 0.1 + 1.0 / 0.2) * h;
+    assert!((run.state.omega[1] - run.state.omega[0] - w1).abs() < 1e-12);
+    let expected = -2.0 * 0.5 * (100.0 + w1) * h;
+    assert!((run.result.pair_work[0] - expected).abs() < 1e-15);
+}
