@@ -1684,8 +1684,8 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- 384 -->
-    <ScalarVariable name="ice.oneWayClutch.torqueCapacity" valueReference="457" description="Torque a one-way clutch (freewheel) between the DMF secondary (ring of the input planetary set) and the housing holds against backward rotation; it overruns freely forwards (about 1000 N.m for this layout). 0 (default): no one-way clutch, the engine side may turn backwards" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="ice.oneWayClutch.torqueCapacity" valueReference="457" description="Torque a one-way clutch (freewheel) between the DMF secondary (ring of the input planetary set) and the housing holds against backward rotation; it overruns freely forwards. Default 1000 N.m: the ring reacts z = ringTeeth/sunTeeth = 2.39 times the MG torque in an electric drive with K0 open (574 N.m at mg.maxTorque), with a service factor of about 1.7 for the torque peaks of the DMF spring. 0: no one-way clutch, the engine side may turn backwards" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="10000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 385 -->
     <ScalarVariable name="drag.oilTemperature" valueReference="458" description="Transmission fluid temperature for the drag of the open wet clutches (K0 and the five shift elements)" causality="parameter" variability="fixed" initial="exact">
@@ -1756,8 +1756,8 @@
       <Real unit="N.m.s/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- 402 -->
-    <ScalarVariable name="tyre.rigid" valueReference="475" description="true (default): rigid tyres without slip or friction limit (wheels and vehicle one body); false: longitudinal slip with the road friction limit (road.frictionCoefficient, tyre.*). Default rigid until the explicit mesh-loss torques handle the drivetrain's oscillation on the tyre compliance at standstill (see the HybridVehicle documentation)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="tyre.rigid" valueReference="475" description="false (default): longitudinal slip of the driven tyres with the road friction limit (road.frictionCoefficient, tyre.*), so a launch is limited by the driven axle's grip; true: rigid tyres without slip or friction limit (wheels and vehicle one body, the former model)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 403 -->
     <ScalarVariable name="vehicle.drivenAxleLoadShare" valueReference="476" description="Share of the vehicle weight on the driven (rear) axle at rest on the level" causality="parameter" variability="fixed" initial="exact">

@@ -65,9 +65,10 @@ impl MgParams {
     }
 
     /// The torques whose electrical power is at most `p`: an interval, P(T) being convex
-    /// (k·T² + a·|T| + ω·T + l0), or None. Each half (T ≥ 0, T ≤ 0) is a quadratic.
-    fn at_most(&self, omega: f64, p: f64) -> Option<(f64, f64)> {
-        let k = self.copper_loss + self.inverter_quadratic_loss;
+    /// (k·T² + a·|T| + ω·T + l0, k including the speed response r), or None. Each half
+    /// (T ≥ 0, T ≤ 0) is a quadratic.
+    fn at_most(&self, omega: f64, response: f64, p: f64) -> Option<(f64, f64)> {
+        let k = self.copper_loss + self.inverter_quadratic_loss + response;
         let a = self.inverter_linear_loss;
         let c = self.iron_loss * omega * omega + self.friction_loss * omega.abs() - p;
         let mut out: Option<(f64, f64)> = None;
@@ -89,8 +90,8 @@ impl MgParams {
     }
 
     /// The torque of least electrical power at ω, within ±t_m.
-    fn least_power_torque(&self, omega: f64, t_m: f64) -> f64 {
-        let k = self.copper_loss + self.inverter_quadratic_loss;
+    fn least_power_torque(&self, omega: f64, response: f64, t_m: f64) -> f64 {
+        let k = self.copper_loss + self.inverter_quadratic_loss + response;
         let a = self.inverter_linear_loss;
         if k <= 0.0 {
             return 0.0;
@@ -113,20 +114,39 @@ impl MgParams {
     /// [−charge_limit, discharge_limit] and within the machine limit. It always contains the
     /// torque of least electrical power closest to zero, so it is never empty.
     pub fn torque_range(&self, omega: f64, discharge_limit: f64, charge_limit: f64) -> (f64, f64) {
+        self.torque_range_responding(omega, 0.0, discharge_limit, charge_limit)
+    }
+
+    /// [`Self::torque_range`] for a machine whose speed responds to its own torque: the speed
+    /// the power is drawn at is ω + r·T (r ≥ 0 [rad/s per N·m], e.g. half a step's length over
+    /// the inertia the MG sees), so the shaft power T·(ω + r·T) adds r·T² to the quadratic.
+    /// The losses are taken at ω.
+    pub fn torque_range_responding(
+        &self,
+        omega: f64,
+        response: f64,
+        discharge_limit: f64,
+        charge_limit: f64,
+    ) -> (f64, f64) {
+        let r = if response.is_finite() {
+            response.max(0.0)
+        } else {
+            0.0
+        };
         let t_m = self.torque_limit(omega);
         let (mut lo, mut hi) = (-t_m, t_m);
-        match self.at_most(omega, discharge_limit) {
+        match self.at_most(omega, r, discharge_limit) {
             Some((a1, a2)) => {
                 lo = lo.max(a1);
                 hi = hi.min(a2);
             }
             None => {
                 // Not even the losses fit: only the least-power torque remains.
-                let t = self.least_power_torque(omega, t_m);
+                let t = self.least_power_torque(omega, r, t_m);
                 return (t, t);
             }
         }
-        if let Some((b1, b2)) = self.at_most(omega, -charge_limit) {
+        if let Some((b1, b2)) = self.at_most(omega, r, -charge_limit) {
             // Excluded: (b1, b2), where generating would exceed the charge limit.
             if b2 <= 0.0 {
                 lo = lo.max(b2);
@@ -254,5 +274,20 @@ mod tests {
         // A battery that gives nothing: only the torque of least power, which at standstill
         // is zero (every torque costs inverter and copper losses).
         assert_eq!(m.torque_range(0.0, 0.0, 0.0), (0.0, 0.0));
+    }
+
+    #[test]
+    fn a_responding_speed_is_within_the_limit_at_the_speed_it_reaches() {
+        // The speed rises by r·T with the torque: at the limits, T·(ω + r·T) + loss(T, ω) is
+        // exactly the discharge (charge) limit.
+        let m = with_inverter();
+        let (w, r) = (300.0, 0.02);
+        let (lo, hi) = m.torque_range_responding(w, r, 10000.0, 5000.0);
+        let p = |t: f64| t * (w + r * t) + m.loss(t, w);
+        assert!((p(hi) - 10000.0).abs() < 1e-6, "{}", p(hi));
+        assert!((p(lo) + 5000.0).abs() < 1e-6, "{}", p(lo));
+        let (lo0, hi0) = m.torque_range(w, 10000.0, 5000.0);
+        assert!(hi < hi0 && lo > lo0);
+        assert_eq!(m.torque_range_responding(w, 0.0, 1e4, 5e3), (lo0, hi0));
     }
 }

@@ -152,6 +152,14 @@ impl Hasher for KeyHasher {
 }
 
 impl Workspace {
+    /// How fast body `i` accelerates per unit torque on it [1/(kg·m²)] with the friction
+    /// modes `mode` and step length h (the diagonal of the acceleration operator: the inverse
+    /// of the inertia the body sees, the couplings taken implicit).
+    pub fn mobility(&mut self, net: &Network, mode: &[FrictionMode], h: f64, i: usize) -> f64 {
+        let n = net.body_count();
+        self.operators(net, mode, h).p_rows[i * n + i]
+    }
+
     fn operators(&mut self, net: &Network, mode: &[FrictionMode], h: f64) -> &Operators {
         let mut mask = 0u64;
         for (k, m) in mode.iter().enumerate() {

@@ -39,6 +39,7 @@ from test_hybrid_support import (  # noqa: F401 (fixtures)
     hybrid_fmu,
     hybrid_md,
     hybrid_unzipdir,
+    input_pgs_ratio,
     neutral_effective_mass,
     new_hybrid,
     parameter_values,
@@ -193,3 +194,138 @@ def test_default_losses_shorten_the_coast_down(lossless, default_losses):
     )
     assert dl["distance"][-1] < lossless["r"]["distance"][-1]
     assert dl["energy.gearLoss"][-1] > 0
+
+
+# --------------------------------------------------------------------------------------------
+# Coast-down in gear with the open-clutch drag (the closed form of the documentation)
+
+GEAR_ELEMENTS_ENGAGED = {1: ("C2", "B2"), 2: ("C2", "B1"), 3: ("C2", "C3"), 4: ("C1", "C2"),
+                         5: ("C1", "C3"), 6: ("C1", "B1")}
+#: In 6th from 6 m/s the fastest open-element slip (K0, the MG at (1 + z) times the gearbox
+#: input) is 134 rad/s, below drag.criticalSlipSpeed = 150 rad/s: the drag law is linear.
+DRAG_GEAR, DRAG_V0 = 6, 6.0
+#: Meshes and final drive lossless, so that the open elements' drag is the only driveline loss;
+#: K0 open, engine off (held at rest by its friction: the K0 drag on it stays below 1.5 N·m).
+DRAG_COAST = {"gearDemand": DRAG_GEAR, "vehicle.speedStart": DRAG_V0, "k0SolenoidCurrent": 0.0,
+              "iceOn": False, "brakeTorqueRequest": 0.0, "roadGrade": 0.0, "mgTorqueRequest": 0.0,
+              "finalDrive.efficiency": 1.0, "gearbox.pgs1.meshEfficiency": 1.0,
+              "gearbox.ravigneaux.meshEfficiency": 1.0, "inputPgs.meshEfficiency": 1.0}
+
+
+def gear_member_speeds(p: dict, gear: int) -> dict:
+    """Speeds of the gearbox members per unit output speed in a gear, from the report's path
+    equations (PGS1 sun on the housing: w_C1 = z1/(1 + z1) w_in; Ravigneaux
+    w_Ss = (1 - a) w_C + a w_R, w_Sl = (1 + b) w_C - b w_R) and the two engaged elements
+    (C1: input = Ravigneaux carrier, C2: PGS1 carrier = small sun, C3: PGS1 carrier = large
+    sun, B1: large sun held, B2: Ravigneaux carrier held; src/components/lepelletier.rs)."""
+    z1 = p["gearbox.pgs1.ringTeeth"] / p["gearbox.pgs1.sunTeeth"]
+    a = p["gearbox.ravigneaux.ringTeeth"] / p["gearbox.ravigneaux.smallSunTeeth"]
+    b = p["gearbox.ravigneaux.ringTeeth"] / p["gearbox.ravigneaux.largeSunTeeth"]
+    names = ["in", "c1", "cr", "ss", "sl", "out"]
+    col = {n: i for i, n in enumerate(names)}
+    rows, rhs = [], []
+
+    def eq(terms: dict, value: float = 0.0) -> None:
+        row = np.zeros(len(names))
+        for n, c in terms.items():
+            row[col[n]] = c
+        rows.append(row)
+        rhs.append(value)
+
+    eq({"c1": 1.0, "in": -z1 / (1 + z1)})
+    eq({"ss": 1.0, "cr": -(1 - a), "out": -a})
+    eq({"sl": 1.0, "cr": -(1 + b), "out": b})
+    slips = {"C1": {"in": 1.0, "cr": -1.0}, "C2": {"c1": 1.0, "ss": -1.0}, "C3": {"c1": 1.0, "sl": -1.0},
+             "B1": {"sl": 1.0}, "B2": {"cr": 1.0}}
+    for e in GEAR_ELEMENTS_ENGAGED[gear]:
+        eq(slips[e])
+    eq({"out": 1.0}, 1.0)
+    w = np.linalg.solve(np.array(rows), np.array(rhs))
+    speeds = {n: w[col[n]] for n in names}
+    speeds["slip"] = {e: sum(c * speeds[n] for n, c in s.items()) for e, s in slips.items()
+                      if e not in GEAR_ELEMENTS_ENGAGED[gear]}
+    return speeds
+
+
+def in_gear_drag_constants(p: dict, gear: int) -> dict:
+    """Effective mass and linear drag constant of the vehicle coasting in `gear` with K0 open
+    and the engine side (ring) at rest: every body's speed is v times a constant of the gear
+    train, so m_eff = m + sum J_i (dw_i/dv)^2 and the open elements' linear drag (all slips
+    below drag.criticalSlipSpeed, oil at the reference temperature and clearance) is a force
+    k_d v, k_d = sum c_i (d slip_i / dv)^2, K0 slipping at the MG speed (1 + z) w_in."""
+    assert p["drag.oilTemperature"] == p["drag.referenceTemperature"]
+    assert p["drag.clearance"] == p["drag.referenceClearance"]
+    r, i_fd = p["vehicle.wheelRadius"], p["finalDrive.ratio"]
+    g = gear_member_speeds(p, gear)
+    out = i_fd / r  # output shaft speed per vehicle speed
+    z = input_pgs_ratio(p)
+    w = {"carrier": g["in"] * out, "mg": (1 + z) * g["in"] * out, "c1": g["c1"] * out, "cr": g["cr"] * out,
+         "ss": g["ss"] * out, "sl": g["sl"] * out, "out": out}
+    jw = p["vehicle.wheelInertia"]
+    wheels = p["vehicle.wheelCount"] * jw
+    if not p["tyre.rigid"]:
+        wheels += 0.01 * p["vehicle.drivenWheelCount"] * jw  # the contact patch body
+    parts = {
+        "mass": p["vehicle.mass"],
+        "wheels": wheels / r ** 2,
+        "finalDrive": p["finalDrive.inertia"] * w["out"] ** 2,
+        "gearbox": (p["gearbox.pgs1CarrierInertia"] * w["c1"] ** 2 + p["gearbox.ravigneauxCarrierInertia"] * w["cr"] ** 2
+                    + p["gearbox.smallSunInertia"] * w["ss"] ** 2 + p["gearbox.largeSunInertia"] * w["sl"] ** 2),
+        "inputSide": p["inputPgs.carrierInertia"] * w["carrier"] ** 2 + p["mg.inertia"] * w["mg"] ** 2,
+    }
+    k_d = p["k0.dragCoefficient"] * w["mg"] ** 2
+    slip_per_v = {"K0": w["mg"]}
+    for e, s in g["slip"].items():
+        k_d += p[f"gearbox.{e}.dragCoefficient"] * (s * out) ** 2
+        slip_per_v[e] = s * out
+    return dict(m_eff=sum(parts.values()), parts=parts, k_d=k_d, slip_per_v=slip_per_v)
+
+
+def coast_with_drag_closed_form(m: float, f0: float, k: float, c: float, v0: float, t: np.ndarray):
+    """m dv/dt = -(F0 + k v + c v^2) with 4 c F0 > k^2, D = sqrt(4 c F0 - k^2):
+    v(t) = (D tan(atan((2 c v0 + k)/D) - D t/(2 m)) - k)/(2 c) until the stop time
+    t_s = 2 m/D (atan((2 c v0 + k)/D) - atan(k/D)); zero after it (the rolling resistance holds)."""
+    d = math.sqrt(4 * c * f0 - k * k)
+    phi0 = math.atan((2 * c * v0 + k) / d)
+    t_stop = 2 * m / d * (phi0 - math.atan(k / d))
+    v = (d * np.tan(phi0 - d * np.minimum(t, t_stop) / (2 * m)) - k) / (2 * c)
+    return np.maximum(v, 0.0), t_stop
+
+
+def test_in_gear_coast_down_with_open_clutch_drag_matches_closed_form(hybrid_unzipdir, hybrid_md, capsys):
+    """Coast-down in 6th from 6 m/s, K0 open, engine at rest, meshes lossless: the speed follows
+    m_eff dv/dt = -(F0 + k_d v + c v^2) of the documentation, the drag of the open elements
+    (K0, C2, C3, B2) included, within 0.02 % of v0 at every point and in the stop time
+    (measured: 0.001 %).
+    (The remaining differences: the 1 ms implicit steps and the tyres' slip, whose force is
+    only the driveline's inertia and drag, about 1e-4 of the road load.) Without the drag
+    term the closed form is more than a hundred times the tolerance off (7.6 % of v0)."""
+    p = parameter_values(hybrid_md, DRAG_COAST)
+    k = in_gear_drag_constants(p, DRAG_GEAR)
+    assert max(abs(s) for s in k["slip_per_v"].values()) * DRAG_V0 < p["drag.criticalSlipSpeed"]
+    f0, c = road_load_constants(p)
+    r = coast(hybrid_unzipdir, hybrid_md, DRAG_COAST, "coast-in-gear-drag")
+    assert r["stopped"], f"still at {r['vehicleSpeed'][-1]:.3g} m/s after {T_MAX} s"
+    assert not any(m.status > 1 for m in r["log"]), format_log(r["log"])
+    assert np.abs(r["iceSpeed"]).max() < 1e-9, "the engine side should stay at rest"
+    assert (r["gear"] == DRAG_GEAR).all()
+    t, v = r["time"], r["vehicleSpeed"]
+    v0 = v[0]
+    v_ref, t_ref = coast_with_drag_closed_form(k["m_eff"], f0, k["k_d"], c, v0, t)
+    err = np.abs(v - v_ref).max()
+    v_nodrag, t_nodrag = coast_with_drag_closed_form(k["m_eff"], f0, 0.0, c, v0, t)
+    err_nodrag = np.abs(v - v_nodrag).max()
+    # The effective mass by hand against the kinetic energy (energy.stored, springs ~0).
+    e = r["energy.stored"]
+    m_fit = np.sum(0.5 * v ** 2 * e) / np.sum((0.5 * v ** 2) ** 2)
+    with capsys.disabled():
+        print(f"\nin-gear coast-down with drag from {v0:.3f} m/s in gear {DRAG_GEAR}: m_eff {k['m_eff']:.2f} kg "
+              f"(from energy.stored {m_fit:.2f}), F0 {f0:.2f} N, k_d {k['k_d']:.3f} N s/m, c {c:.4f} N s2/m2; "
+              f"stop {r['t_stop']:.3f} s vs {t_ref:.3f} s ({(r['t_stop'] / t_ref - 1) * 100:+.4f} %), max |v - v_ref| "
+              f"{err:.2e} m/s ({err / v0 * 100:.4f} % of v0); without drag stop {t_nodrag:.2f} s, max |dv| "
+              f"{err_nodrag / v0 * 100:.2f} % of v0")
+    assert abs(m_fit / k["m_eff"] - 1) < 2e-4, f"m from energy.stored {m_fit:.3f} kg vs by hand {k['m_eff']:.3f} kg"
+    assert err < 2e-4 * v0, f"max |v - closed form| {err:.3g} m/s ({err / v0 * 100:.4f} % of v0, allowed 0.02 %)"
+    assert abs(r["t_stop"] / t_ref - 1) < 2e-4, f"stop time {r['t_stop']:.3f} s vs closed form {t_ref:.3f} s"
+    assert err_nodrag > 100 * 2e-4 * v0, "the drag term should matter in this coast-down"
+    assert r["energy.clutchDrag"][-1] > 0.0

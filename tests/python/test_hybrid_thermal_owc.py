@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from conftest import format_log
 from test_hybrid_support import (  # noqa: F401 (fixtures)
@@ -21,7 +22,8 @@ from test_hybrid_support import (  # noqa: F401 (fixtures)
 )
 
 H = 0.1
-#: One-way clutch capacity for the tests that fit it (the default, 0, fits none).
+#: One-way clutch capacity (the default since issue 12: fitted); the tests that need it set it
+#: explicitly.
 OWC = 1000.0
 
 
@@ -76,7 +78,7 @@ def test_one_way_clutch_holds_the_engine_side_in_an_electric_launch(make_hybrid,
     more than twice as fast."""
     p = parameter_values(hybrid_md)
     z = input_pgs_ratio(p)
-    free = electric_launch(make_hybrid, "no-owc", {})
+    free = electric_launch(make_hybrid, "no-owc", {"ice.oneWayClutch.torqueCapacity": 0.0})
     held = electric_launch(make_hybrid, "owc", {"ice.oneWayClutch.torqueCapacity": OWC})
     assert free["iceSpeed"].min() < -50.0, f"expected the engine to turn backwards: {free['iceSpeed'].min()}"
     assert held["iceSpeed"].min() > -1e-3, f"engine turned backwards to {held['iceSpeed'].min()} rad/s"
@@ -140,8 +142,10 @@ def test_drag_energy_is_part_of_the_gear_loss(make_hybrid):
     assert np.isfinite(lin.last["energy.clutchDrag"])
 
 
-def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md):
-    """Slipping tyres (tyre.rigid = false) on a low-friction road (mu = 0.3): an electric launch
+@pytest.mark.parametrize("mu, a_closed", [(0.3, 1.13199), (None, 4.10835)], ids=["mu0.3", "default-mu0.9"])
+def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md, mu, a_closed):
+    """Slipping tyres (tyre.rigid = false, the default) on a low-friction road (mu = 0.3) and on
+    the default dry road (road.frictionCoefficient = 0.9): an electric launch
     in first gear with the MG at its 240 N·m (K0 open, engine side held by the one-way clutch)
     asks for about 24 kN at the driven wheels, far above the grip, so the driven wheels spin and
     the tyres transmit their sliding force mu_s F_z with the rear-axle load transfer:
@@ -151,11 +155,15 @@ def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md):
     m_v the vehicle body's mass (the vehicle plus the undriven wheels at the wheel radius,
     2 J_w / r^2), mu_s = 0.83 mu. Defaults: mu_s = 0.249, s = 0.48, h = 0.68 m, L = 2.9 m,
     C_r = 0.01, m_v/m = 1 + 2/(0.36^2 2150) = 1.007177: a = 9.80665 (0.249 0.48 - 0.01) /
-    (1.007177 - 0.249 0.68/2.9) = 1.07403/0.94879 = 1.13199 m/s^2 (aerodynamic drag at
-    these speeds, below 0.05 % of the force, is left out of the closed form and of the
-    tolerance)."""
-    values = {"tyre.rigid": False, "road.frictionCoefficient": 0.3, "iceOn": False, "ice.oneWayClutch.torqueCapacity": OWC,
+    (1.007177 - 0.249 0.68/2.9) = 1.07403/0.94879 = 1.13199 m/s^2. At mu = 0.9 (mu_s = 0.747,
+    still far below the 24 kN asked): a = 9.80665 (0.747 0.48 - 0.01)/(1.007177 - 0.747
+    0.68/2.9) = 3.41820/0.83202 = 4.10835 m/s^2 (0.42 g), against the 6.3 m/s^2 the rigid
+    tyres gave. The aerodynamic drag c v^2 (up to 0.25 % of the force at mu = 0.9 by 1.5 s) is
+    added to the closed form at the measured speed; tolerance 0.1 % of the mean acceleration."""
+    values = {"iceOn": False, "ice.oneWayClutch.torqueCapacity": OWC,
               "k0SolenoidCurrent": 0.0, "gearDemand": 1, "mgTorqueRequest": 240.0, "brakeTorqueRequest": 0.0}
+    if mu is not None:
+        values["road.frictionCoefficient"] = mu
     p = parameter_values(hybrid_md, values)
     inst = make_hybrid("traction", values=values)
     loop = HybridLoop(inst)
@@ -167,15 +175,22 @@ def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md):
     mv = m + undriven / rw**2
     mu_s = p["road.frictionCoefficient"] * p["tyre.slidingFrictionRatio"]
     s, hl, cr = p["vehicle.drivenAxleLoadShare"], p["vehicle.cgHeight"] / p["vehicle.wheelbase"], p["vehicle.rollingResistance"]
+    assert not p["tyre.rigid"]
     a = g * (mu_s * s - cr) / (mv / m - mu_s * hl)
-    assert abs(a - 1.13199) < 1e-4, a
+    assert abs(a - a_closed) < 1e-4, a
     sel = (r["time"] > 0.5) & (r["time"] <= 1.5)
     v = r["vehicleSpeed"]
     assert (r["tyreSlip"][sel] > 0.5).all(), f"the driven wheels should spin: slip {r['tyreSlip'][sel].min():.3f}"
     k0, k1 = np.argmax(sel), len(v) - 1
     got = (v[k1] - v[k0]) / (r["time"][k1] - r["time"][k0])
-    assert abs(got - a) < 1e-3 * a, f"mean acceleration {got:.5f} m/s^2, closed form {a:.5f} m/s^2"
-    fz = m * (g * s + a * hl)
+    # Aerodynamic drag at the mean of v^2 over the window (trapezoid over the 10 ms points).
+    c_aero = 0.5 * p["vehicle.airDensity"] * p["vehicle.dragArea"]
+    tt, vv = r["time"][k0:k1 + 1], v[k0:k1 + 1]
+    v2 = np.sum(0.5 * (vv[1:] ** 2 + vv[:-1] ** 2) * np.diff(tt)) / (tt[-1] - tt[0])
+    a_aero = a - c_aero * v2 / m / (mv / m - mu_s * hl)
+    assert abs(got - a_aero) < 1e-3 * a_aero, (
+        f"mean acceleration {got:.5f} m/s^2, closed form {a_aero:.5f} m/s^2 ({a:.5f} without aerodynamic drag)")
+    fz = m * (g * s + a_aero * hl)
     assert abs(r["tyreForce"][-1] - mu_s * fz) < 2e-3 * mu_s * fz, (r["tyreForce"][-1], mu_s * fz)
     # Rigid tyres (the former model) would launch at several times that.
     rigid = HybridLoop(make_hybrid("traction-rigid", values={**values, "tyre.rigid": True}))

@@ -304,6 +304,25 @@ impl HybridVehicle {
         }
     }
 
+    /// The MG torque range of a coming step of length h within the machine limit and the
+    /// electrical powers `discharge` and `charge` it may draw and return. The battery delivers
+    /// the torque times the step's *mean* speed plus the losses (`account`), and that speed
+    /// depends on the torque chosen: ω̄ = ω0 + h/2·(a_last + p·(T − T_last)), a_last the MG's
+    /// last acceleration under the torque T_last and p its mobility (1 over the inertia it
+    /// sees in the present friction modes). The range bounds T·ω̄ + losses, a quadratic in T.
+    /// A range taken at ω0 let the power exceed the limit by T·ω̇·h/2: 0.12 % in the step a
+    /// large request arrives with the tyres' compliance, where the MG first accelerates only
+    /// the driveline. mgTorqueMax/mgTorqueMin are the same computation (h the maximum internal
+    /// step), so they are the limits the next step applies.
+    fn mg_torque_range(&mut self, h: f64, discharge: f64, charge: f64) -> (f64, f64) {
+        let mg = self.b.mg;
+        let a = self.result.acceleration.get(mg).copied().unwrap_or(0.0);
+        let p = self.ws.mobility(&self.net, &self.state.mode, h, mg);
+        let omega = self.state.omega[mg] + 0.5 * h * (a - p * self.mg_torque);
+        self.mg_params
+            .torque_range_responding(omega, 0.5 * h * p, discharge.max(0.0), charge)
+    }
+
     /// Reaction of a permanent constraint in the last step (zero before the first).
     fn reaction(&self, row: usize) -> f64 {
         self.result
@@ -426,11 +445,7 @@ impl HybridVehicle {
         // The auxiliary load follows the battery: shed as far as the battery cannot supply it.
         self.aux_power = self.battery_params.auxiliary_power.min(p_dis);
         self.check_soc_window(p_dis, p_chg, t_end, log);
-        self.mg_range = self.mg_params.torque_range(
-            omega0[self.b.mg],
-            (p_dis - self.aux_power).max(0.0),
-            p_chg + self.aux_power,
-        );
+        self.mg_range = self.mg_torque_range(h, p_dis - self.aux_power, p_chg + self.aux_power);
         let request = values.real(vars::MG_TORQUE_REQUEST);
         self.mg_torque = request.clamp(self.mg_range.0, self.mg_range.1);
         let limited = (self.mg_torque - request).abs() > 1e-9 * (1.0 + request.abs());
@@ -611,7 +626,13 @@ impl HybridVehicle {
         self.distance += 0.5 * (v0 + self.vehicle_speed()) * h;
     }
 
-    fn write_outputs(&self, values: &mut Values) {
+    fn write_outputs(&mut self, values: &mut Values) {
+        // MG limits for the coming step, at the current speeds and state of charge.
+        let (p_dis, p_chg) = self
+            .battery_params
+            .power_limits(self.battery.soc, self.max_step);
+        let aux = self.battery_params.auxiliary_power.min(p_dis);
+        let (lo, hi) = self.mg_torque_range(self.max_step, p_dis - aux, p_chg + aux);
         let w = &self.state.omega;
         let b = &self.b;
         let v = &self.vehicle;
@@ -661,14 +682,6 @@ impl HybridVehicle {
             },
         );
         values.set_real(vars::MG_TORQUE, self.mg_torque);
-        // Limits for the coming step, at the current speed and state of charge.
-        let (p_dis, p_chg) = self
-            .battery_params
-            .power_limits(self.battery.soc, self.max_step);
-        let aux = self.battery_params.auxiliary_power.min(p_dis);
-        let (lo, hi) = self
-            .mg_params
-            .torque_range(w[b.mg], (p_dis - aux).max(0.0), p_chg + aux);
         values.set_real(vars::MG_TORQUE_MAX, hi);
         values.set_real(vars::MG_TORQUE_MIN, lo);
         values.set_boolean(vars::MG_TORQUE_LIMITED, self.mg_limited);
