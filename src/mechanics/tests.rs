@@ -301,7 +301,11 @@ fn loss_pair_never_does_positive_work_when_the_motion_reverses_inside_a_step() {
     let (mut loss, mut coupling, mut reversals) = (0.0, 0.0, 0);
     for _ in 0..400 {
         let w0 = run.state.omega[0];
-        let pair = [crate::components::mesh_loss::mesh_loss_torque(1.0 - c, 1.0, w0)];
+        let pair = [crate::components::mesh_loss::mesh_loss_torque(
+            1.0 - c,
+            1.0,
+            w0,
+        )];
         let inputs = StepInputs {
             torque: &[0.0],
             driven_speed: &[],

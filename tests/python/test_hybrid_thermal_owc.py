@@ -142,8 +142,9 @@ def test_drag_energy_is_part_of_the_gear_loss(make_hybrid):
     assert np.isfinite(lin.last["energy.clutchDrag"])
 
 
-@pytest.mark.parametrize("mu, a_closed", [(0.3, 1.13199), (None, 4.10835)], ids=["mu0.3", "default-mu0.9"])
-def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md, mu, a_closed):
+@pytest.mark.parametrize("mu, a_closed, window", [(0.3, 1.13199, (0.5, 1.5)), (None, 4.10835, (0.2, 0.5))],
+                         ids=["mu0.3", "default-mu0.9"])
+def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md, mu, a_closed, window):
     """Slipping tyres (tyre.rigid = false, the default) on a low-friction road (mu = 0.3) and on
     the default dry road (road.frictionCoefficient = 0.9): an electric launch
     in first gear with the MG at its 240 N·m (K0 open, engine side held by the one-way clutch)
@@ -158,7 +159,9 @@ def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md, mu, a_
     (1.007177 - 0.249 0.68/2.9) = 1.07403/0.94879 = 1.13199 m/s^2. At mu = 0.9 (mu_s = 0.747,
     still far below the 24 kN asked): a = 9.80665 (0.747 0.48 - 0.01)/(1.007177 - 0.747
     0.68/2.9) = 3.41820/0.83202 = 4.10835 m/s^2 (0.42 g), against the 6.3 m/s^2 the rigid
-    tyres gave. The aerodynamic drag c v^2 (up to 0.25 % of the force at mu = 0.9 by 1.5 s) is
+    tyres gave; there the wheels spin only until the MG reaches its power limit (42 kW at the
+    spinning wheels' speed falls below the grip at about 4.8 m/s), so the mean acceleration is
+    taken over 0.2-0.5 s (0.5-1.5 s at mu = 0.3). The aerodynamic drag c v^2 (up to 0.25 % of the force at mu = 0.9 by 1.5 s) is
     added to the closed form at the measured speed; tolerance 0.1 % of the mean acceleration."""
     values = {"iceOn": False, "ice.oneWayClutch.torqueCapacity": OWC,
               "k0SolenoidCurrent": 0.0, "gearDemand": 1, "mgTorqueRequest": 240.0, "brakeTorqueRequest": 0.0}
@@ -178,10 +181,10 @@ def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md, mu, a_
     assert not p["tyre.rigid"]
     a = g * (mu_s * s - cr) / (mv / m - mu_s * hl)
     assert abs(a - a_closed) < 1e-4, a
-    sel = (r["time"] > 0.5) & (r["time"] <= 1.5)
+    sel = (r["time"] > window[0]) & (r["time"] <= window[1] + 1e-9)
     v = r["vehicleSpeed"]
     assert (r["tyreSlip"][sel] > 0.5).all(), f"the driven wheels should spin: slip {r['tyreSlip'][sel].min():.3f}"
-    k0, k1 = np.argmax(sel), len(v) - 1
+    k0, k1 = int(np.argmax(sel)), int(np.nonzero(sel)[0][-1])
     got = (v[k1] - v[k0]) / (r["time"][k1] - r["time"][k0])
     # Aerodynamic drag at the mean of v^2 over the window (trapezoid over the 10 ms points).
     c_aero = 0.5 * p["vehicle.airDensity"] * p["vehicle.dragArea"]
@@ -191,11 +194,12 @@ def test_traction_limited_electric_launch_by_hand(make_hybrid, hybrid_md, mu, a_
     assert abs(got - a_aero) < 1e-3 * a_aero, (
         f"mean acceleration {got:.5f} m/s^2, closed form {a_aero:.5f} m/s^2 ({a:.5f} without aerodynamic drag)")
     fz = m * (g * s + a_aero * hl)
-    assert abs(r["tyreForce"][-1] - mu_s * fz) < 2e-3 * mu_s * fz, (r["tyreForce"][-1], mu_s * fz)
-    # Rigid tyres (the former model) would launch at several times that.
+    assert abs(r["tyreForce"][k1] - mu_s * fz) < 2e-3 * mu_s * fz, (r["tyreForce"][k1], mu_s * fz)
+    # Rigid tyres (the former model) launch far faster: at mu = 0.3 more than twice as fast by
+    # 1.5 s; at mu = 0.9 (12.5 m/s^2 until the MG's power limit) 1.5 times as fast by 0.5 s.
     rigid = HybridLoop(make_hybrid("traction-rigid", values={**values, "tyre.rigid": True}))
-    rigid.run(1.5, 0.01)
-    assert rigid.last["vehicleSpeed"] > 2.0 * v[-1]
+    rigid.run(window[1], 0.01)
+    assert rigid.last["vehicleSpeed"] > (2.0 if mu is not None else 1.5) * v[k1], (rigid.last["vehicleSpeed"], v[k1])
     fuel_battery = abs(r["energy.battery"][-1])
     assert abs(r["energy.balanceError"][-1]) < 1e-3 * fuel_battery
     assert r["energy.tyreLoss"][-1] > 0.0
