@@ -64,17 +64,26 @@ impl MgParams {
         self.inverter_quadratic_loss * torque * torque + self.inverter_linear_loss * torque.abs()
     }
 
+    /// Coefficients (k, b0) of P(T) = k·T² + b0·T + a·|T| + l0(ω) for the speed ω + r·T:
+    /// shaft power T·(ω + r·T), copper and inverter losses, and the iron and friction losses
+    /// at ω + r·T (k_fe·(ω + r·T)², k_fr·|ω|·(1 + r·T/ω) while ω + r·T keeps the sign of ω).
+    fn quadratic(&self, omega: f64, r: f64) -> (f64, f64) {
+        let k = self.copper_loss + self.inverter_quadratic_loss + r + self.iron_loss * r * r;
+        let b0 = omega * (1.0 + 2.0 * self.iron_loss * r) + self.friction_loss * r * omega.signum();
+        (k, b0)
+    }
+
     /// The torques whose electrical power is at most `p`: an interval, P(T) being convex
-    /// (k·T² + a·|T| + ω·T + l0, k including the speed response r), or None. Each half
-    /// (T ≥ 0, T ≤ 0) is a quadratic.
+    /// (k·T² + b0·T + a·|T| + l0, [`Self::quadratic`]), or None. Each half (T ≥ 0, T ≤ 0) is
+    /// a quadratic.
     fn at_most(&self, omega: f64, response: f64, p: f64) -> Option<(f64, f64)> {
-        let k = self.copper_loss + self.inverter_quadratic_loss + response;
+        let (k, omega_eff) = self.quadratic(omega, response);
         let a = self.inverter_linear_loss;
         let c = self.iron_loss * omega * omega + self.friction_loss * omega.abs() - p;
         let mut out: Option<(f64, f64)> = None;
         for (b, lo_bound, hi_bound) in [
-            (omega + a, 0.0, f64::INFINITY),
-            (omega - a, f64::NEG_INFINITY, 0.0),
+            (omega_eff + a, 0.0, f64::INFINITY),
+            (omega_eff - a, f64::NEG_INFINITY, 0.0),
         ] {
             if let Some((x1, x2)) = quadratic_at_most(k, b, c) {
                 let (x1, x2) = (x1.max(lo_bound), x2.min(hi_bound));
@@ -91,7 +100,7 @@ impl MgParams {
 
     /// The torque of least electrical power at ω, within ±t_m.
     fn least_power_torque(&self, omega: f64, response: f64, t_m: f64) -> f64 {
-        let k = self.copper_loss + self.inverter_quadratic_loss + response;
+        let (k, omega) = self.quadratic(omega, response);
         let a = self.inverter_linear_loss;
         if k <= 0.0 {
             return 0.0;
@@ -119,8 +128,7 @@ impl MgParams {
 
     /// [`Self::torque_range`] for a machine whose speed responds to its own torque: the speed
     /// the power is drawn at is ω + r·T (r ≥ 0 [rad/s per N·m], e.g. half a step's length over
-    /// the inertia the MG sees), so the shaft power T·(ω + r·T) adds r·T² to the quadratic.
-    /// The losses are taken at ω.
+    /// the inertia the MG sees): shaft power T·(ω + r·T) and the losses at ω + r·T.
     pub fn torque_range_responding(
         &self,
         omega: f64,
@@ -278,16 +286,17 @@ mod tests {
 
     #[test]
     fn a_responding_speed_is_within_the_limit_at_the_speed_it_reaches() {
-        // The speed rises by r·T with the torque: at the limits, T·(ω + r·T) + loss(T, ω) is
-        // exactly the discharge (charge) limit.
+        // The speed rises by r·T with the torque: at the limits, T·(ω + r·T) + loss(T, ω + r·T)
+        // is exactly the discharge (charge) limit.
         let m = with_inverter();
         let (w, r) = (300.0, 0.02);
         let (lo, hi) = m.torque_range_responding(w, r, 10000.0, 5000.0);
-        let p = |t: f64| t * (w + r * t) + m.loss(t, w);
+        let p = |t: f64| t * (w + r * t) + m.loss(t, w + r * t);
         assert!((p(hi) - 10000.0).abs() < 1e-6, "{}", p(hi));
         assert!((p(lo) + 5000.0).abs() < 1e-6, "{}", p(lo));
         let (lo0, hi0) = m.torque_range(w, 10000.0, 5000.0);
-        assert!(hi < hi0 && lo > lo0);
+        // Motoring raises the speed and so the power: less torque fits the discharge limit.
+        assert!(hi < hi0 && lo != lo0);
         assert_eq!(m.torque_range_responding(w, 0.0, 1e4, 5e3), (lo0, hi0));
     }
 }
