@@ -168,8 +168,11 @@ def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):
 
 UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0), (5, 6, 30.0, 25.0)]
 # 6 -> 5 met the target (9.8 m/s3) until the vehicle's open-clutch drag law and engine warm-up
-# (issue 12) were merged; since then 10.3 m/s3.
-DOWNSHIFTS_PART_LOAD_NOT_MET = [(6, 5, 30.0, 25.0), (3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
+# (issue 12) were merged (10.3 m/s3); with the tyres' slip on by default the tread compliance
+# filters the output torque's return before it reaches the vehicle body: 9.96 m/s3 (rigid tyres
+# 10.28), 3 -> 2 21.4 (41.6), 4 -> 3 17.4 (20.6).
+DOWNSHIFTS_PART_LOAD_MET = [(6, 5, 30.0, 25.0)]
+DOWNSHIFTS_PART_LOAD_NOT_MET = [(3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
 
 
 def hybrid_shift(make_hybrid, a: int, b: int, mg: float, v: float) -> dict:
@@ -194,10 +197,20 @@ def test_part_load_upshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v)
         f"{a} -> {b} at MG {mg} N m, {v} m/s: peak jerk {last['lastShiftPeakJerk']:.1f} m/s3")
 
 
+@pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_MET,
+                         ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_MET])
+def test_part_load_power_on_downshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v):
+    last = hybrid_shift(make_hybrid, a, b, mg, v)
+    assert last["shiftCount"] == 1 and last["gear"] == b
+    assert not last["lastShiftTieUp"]
+    assert 0.0 < last["lastShiftPeakJerk"] <= MAX_JERK, (
+        f"{a} -> {b} at MG {mg} N m, {v} m/s: peak jerk {last['lastShiftPeakJerk']:.1f} m/s3")
+
+
 @pytest.mark.xfail(strict=True, reason=(
     "not met: at the lock of the oncoming element the output torque returns to the new gear's "
-    "within about 50 ms (measured 10.3, 42 and 20 m/s3 for 6->5, 3->2 and 4->3); a slower "
-    "torque rise after the lock is open"))
+    "within about 50 ms (measured 21 and 17 m/s3 for 3->2 and 4->3 with the tyres' slip); a "
+    "slower torque rise after the lock is open"))
 @pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_NOT_MET,
                          ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_NOT_MET])
 def test_part_load_power_on_downshift_jerk_not_yet_met(make_hybrid, a, b, mg, v):
