@@ -16,6 +16,16 @@
 //!    An element locks only where its slip reaches zero and unlocks only when its reaction
 //!    exceeds its static capacity: no chattering.
 //!
+//! 3. **Loss pairs.** An internal torque pair whose torque opposes its relative speed at the
+//!    start of the step is a loss (a gear mesh loss evaluated at the start speeds). It acts
+//!    only while the motion it opposes lasts: where that relative speed reaches zero inside the
+//!    step, the step is split there too (exactly, the speed being linear) and the pair's torque
+//!    is zero for the rest of the step. On every sub-interval a loss pair's torque is constant
+//!    and its relative speed keeps the sign it opposes, so its work is never positive: the
+//!    losses are dissipative by construction, also when a drivetrain oscillation reverses a
+//!    mesh inside a step. Pairs that drive their relative motion (the part of a drag law below
+//!    its linear drag) act over the whole step.
+//!
 //! Work is accounted exactly for the discrete trajectory: friction work per element, work of
 //! the external torques per body, and work into each coupling.
 
@@ -111,6 +121,10 @@ pub struct Workspace {
     x0: Vec<f64>,
     /// Slip of each friction element at the current speeds.
     slip: Vec<f64>,
+    /// The pair torques acting in the current sub-interval (a loss pair's falls to zero where
+    /// the motion it opposes stops), and which pairs are losses in this step.
+    pair: Vec<f64>,
+    loss_pair: Vec<bool>,
     lambda: Vec<f64>,
     /// Numerical zero of slip speeds for the current speeds (set by [`refresh`]).
     eps_now: f64,
@@ -147,6 +161,14 @@ impl Hasher for KeyHasher {
 }
 
 impl Workspace {
+    /// How fast body `i` accelerates per unit torque on it [1/(kg·m²)] with the friction
+    /// modes `mode` and step length h (the diagonal of the acceleration operator: the inverse
+    /// of the inertia the body sees, the couplings taken implicit).
+    pub fn mobility(&mut self, net: &Network, mode: &[FrictionMode], h: f64, i: usize) -> f64 {
+        let n = net.body_count();
+        self.operators(net, mode, h).p_rows[i * n + i]
+    }
+
     /// Sizes the scratch vectors for `net` (slots of the ground and driven nodes stay 0.0 in
     /// the acceleration vector).
     fn prepare(&mut self, net: &Network) {
@@ -270,17 +292,21 @@ pub fn step(
     result: &mut StepResult,
 ) {
     let nf = net.frictions.len();
+    let np = net.torque_pairs.len();
     result.reset(net);
     ws.prepare(net);
     refresh(net, state, inputs.driven_speed, ws);
+    start_pairs(inputs, ws);
 
     let mut remaining = h;
-    // Each element can lock at most once per step in exact arithmetic; the bound only guards
-    // against round-off loops.
-    for _ in 0..(2 * nf + 2) {
+    // Each element can lock, and each loss pair stop, at most once per step in exact
+    // arithmetic; the bound only guards against round-off loops.
+    for _ in 0..(2 * (nf + np) + 2) {
         if remaining <= 0.0 {
             break;
         }
+        // A loss pair whose motion has stopped (or reversed by a lock-up projection) stops.
+        stop_pairs(ws);
         // The couplings' implicit terms always assume the full sub-step h, also for the rest of
         // a sub-step after an event: one set of operators per mode set (no recomputation at
         // every event), and accelerations, event times and work stay consistent.
@@ -289,7 +315,7 @@ pub fn step(
         }
         // Earliest lock-up within the remaining time.
         let eps = ws.eps_now;
-        let mut event: Option<(usize, f64)> = None;
+        let mut event: Option<(Event, f64)> = None;
         for k in 0..nf {
             if state.mode[k] != FrictionMode::Slipping {
                 continue;
@@ -300,7 +326,21 @@ pub fn step(
             if w.abs() > eps && w * dw < 0.0 {
                 let t = -w / dw;
                 if t < remaining && event.is_none_or(|(_, te)| t < te) {
-                    event = Some((k, t));
+                    event = Some((Event::Lock(k), t));
+                }
+            }
+        }
+        // Earliest stop of a loss pair's relative motion.
+        for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
+            if !ws.loss_pair[k] || ws.pair[k] == 0.0 {
+                continue;
+            }
+            let w = ws.x[b] - ws.x[a];
+            let dw = ws.a[b] - ws.a[a];
+            if w * dw < 0.0 {
+                let t = -w / dw;
+                if t < remaining && event.is_none_or(|(_, te)| t < te) {
+                    event = Some((Event::PairStop(k), t));
                 }
             }
         }
@@ -309,7 +349,10 @@ pub fn step(
             None => remaining,
         };
         advance(net, state, inputs, dt, h, ws, result);
-        if let Some((k, _)) = event {
+        if let Some((Event::PairStop(k), _)) = event {
+            ws.pair[k] = 0.0;
+        }
+        if let Some((Event::Lock(k), _)) = event {
             // The slip of k has reached zero: lock it, removing round-off from the speeds.
             state.mode[k] = FrictionMode::Locked;
             let ops = ws.operators(net, &state.mode, h);
@@ -341,6 +384,7 @@ pub fn evaluate(
     result.reset(net);
     ws.prepare(net);
     refresh(net, state, inputs.driven_speed, ws);
+    start_pairs(inputs, ws);
     if !determine_modes(net, state, inputs, h, ws, result) {
         result.unresolved = true;
     }
@@ -348,6 +392,39 @@ pub fn evaluate(
         .acceleration
         .copy_from_slice(&ws.a[..net.body_count()]);
     finish_outputs(net, state, inputs, ws, result);
+}
+
+/// What ends a sub-interval early.
+#[derive(Debug, Clone, Copy)]
+enum Event {
+    /// A slipping element's slip reaches zero.
+    Lock(usize),
+    /// The relative motion a loss pair opposes stops.
+    PairStop(usize),
+}
+
+/// The pair torques of a new step, and which of them are losses: those opposing the relative
+/// speed of their pair at the start of the step (speed slots refreshed).
+fn start_pairs(inputs: &StepInputs, ws: &mut Workspace) {
+    ws.pair.clear();
+    ws.pair.extend_from_slice(inputs.pair_torque);
+    ws.loss_pair.clear();
+    for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
+        let w = ws.x[b] - ws.x[a];
+        ws.loss_pair.push(ws.pair[k] * w < 0.0);
+    }
+}
+
+/// A loss pair stops acting once the relative speed it opposes is zero or has reversed.
+fn stop_pairs(ws: &mut Workspace) {
+    for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
+        if ws.loss_pair[k] && ws.pair[k] != 0.0 {
+            let w = ws.x[b] - ws.x[a];
+            if ws.pair[k] * w >= 0.0 {
+                ws.pair[k] = 0.0;
+            }
+        }
+    }
 }
 
 impl StepResult {
@@ -390,7 +467,7 @@ fn applied_torques(
     let f = &mut ws.f;
     f[..n].copy_from_slice(inputs.torque);
     f[n..].fill(0.0);
-    for (&(a, b), &t) in ws.slots.pair.iter().zip(inputs.pair_torque) {
+    for (&(a, b), &t) in ws.slots.pair.iter().zip(&ws.pair) {
         f[a] += -t;
         f[b] += t;
     }
@@ -605,14 +682,22 @@ fn advance(
     for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
         let w0 = x0[b] - x0[a];
         let w1 = x[b] - x[a];
-        result.pair_work[k] += inputs.pair_torque[k] * 0.5 * (w0 + w1) * dt;
+        result.pair_work[k] += ws.pair[k] * 0.5 * (w0 + w1) * dt;
     }
     for (k, (c, &(a, b))) in net.couplings.iter().zip(&ws.slots.coupling).enumerate() {
         let w0 = x0[a] - x0[b];
         let w1 = x[a] - x[b];
-        // Linearly implicit: the torque over the interval is the one at its end.
-        // The torque the accelerations were computed with: k·(φ + h·w1) + c·w1.
-        let t = c.stiffness * (state.twist[k] + h * w1) + c.damping * w1;
+        // Linearly implicit: the torque the accelerations were computed with is
+        // k·(φ + h·w_h) + c·w_h, w_h = w0 + h·ẇ the slip speed at the end of the full sub-step
+        // h the operators assume. Over a full interval that is w1; over the part of a step
+        // before an event it is not, and taking w1 there would make the coupling's work differ
+        // from what it did to the bodies (the kinetic energy would not balance).
+        let w_h = if dt == h {
+            w1
+        } else {
+            w0 + h * (ws.a[a] - ws.a[b])
+        };
+        let t = c.stiffness * (state.twist[k] + h * w_h) + c.damping * w_h;
         let phi1 = state.twist[k] + dt * w1;
         state.twist[k] = phi1;
         result.coupling_torque[k] = t;
