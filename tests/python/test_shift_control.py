@@ -188,8 +188,10 @@ def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):
 UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0), (5, 6, 30.0, 25.0)]
 # Power-on downshifts: the output torque comes back as a ramp at shift.downshiftTorqueRate while
 # the oncoming element still slips forward, and it locks along a smooth step (10.3 -> 8.6 m/s3 on
-# 6 -> 5). Not yet met: 3 -> 2 (42 -> 10.25 m/s3) and 4 -> 3 (20 -> 15.2 m/s3); there the peak is
-# where the off-going element breaks away, its torque falling faster than the demand's ramp.
+# 6 -> 5 with rigid tyres). Not yet met: 3 -> 2 (42 -> 10.25 m/s3 rigid, 12.1 with the tyres' slip,
+# the default) and 4 -> 3 (20 -> 15.2 rigid, 18.0 with slip); there the peak is where the
+# off-going element breaks away, its torque falling faster than the demand's ramp, and the tread
+# compliance then rings.
 DOWNSHIFTS_PART_LOAD = [(6, 5, 30.0, 25.0)]
 DOWNSHIFTS_PART_LOAD_NOT_MET = [(3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
 
@@ -227,8 +229,9 @@ def test_part_load_power_on_downshift_jerk_of_the_default_vehicle(make_hybrid, a
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "not met: measured 10.25 (3->2) and 15.2 m/s3 (4->3); the peak is where the off-going element "
-    "breaks away, its torque falling faster than the rate-limited demand"))
+    "not met: measured 12.1 (3->2) and 18.0 m/s3 (4->3) with the default (slipping) tyres; the peak "
+    "is where the off-going element breaks away, its torque falling faster than the rate-limited "
+    "demand"))
 @pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_NOT_MET,
                          ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_NOT_MET])
 def test_part_load_power_on_downshift_jerk_not_yet_met(make_hybrid, a, b, mg, v):
