@@ -248,6 +248,11 @@ pub struct ShiftControl {
 /// Time constant of the filter on the measured input acceleration [s].
 const ACCELERATION_FILTER: f64 = 0.01;
 
+/// Growth of the power-on downshift's torque caps with the flare beyond twice the sync offset
+/// [N·m per rad/s]: 10 rad/s (95 rpm) of flare adds 200 N·m, more than an engine's full-load
+/// torque arriving in the middle of the shift, so the flare stays within about that.
+const FLARE_GUARD_GAIN: f64 = 20.0;
+
 fn ramp(from: f64, to: f64, t: f64, duration: f64) -> f64 {
     if duration <= 0.0 || t >= duration {
         to
@@ -712,14 +717,25 @@ impl ShiftControl {
             tr.oncoming.expect("oncoming"),
         );
         let (o, n) = (off.index(), on.index());
-        let t_ref = tr.reference_torque;
         let (w_from, w_to) = Self::synchronous(fb, tr);
         // The direction the input speed moves: up in a power-on downshift, down in a coast
         // upshift (its mirror image: the coast torque pulls the input down, the off-going
         // element holds it back). Speeds and errors below are taken along it.
         let d = if w_to >= w_from { 1.0 } else { -1.0 };
         let w_end = w_to + d * cal.sync_slip_offset;
-        let hi = t_ref * (1.0 + cal.torque_margin);
+        // Flare guard: the caps are sized by the input torque at the start of the shift, but a
+        // torque that arrives during it (the engine started in the middle of a kickdown) can
+        // exceed them, and the input then runs away. Beyond twice the offset past the new
+        // synchronous speed the caps grow with the flare, FLARE_GUARD_GAIN per rad/s, and the
+        // demand's rate limit is lifted, so that the elements take what holds the input; the
+        // reference torque follows what they then transmit, so that the handover and the sync
+        // are sized for the torque that is there.
+        let flare = (d * (fb.input_speed - w_end) - cal.sync_slip_offset).max(0.0);
+        if flare > 0.0 {
+            tr.reference_torque = tr.reference_torque.max(fb.drive_torque.abs());
+        }
+        let t_ref = tr.reference_torque;
+        let hi = t_ref * (1.0 + cal.torque_margin) + FLARE_GUARD_GAIN * flare;
         match tr.phase {
             Phase::Fill => {
                 // The off-going pressure falls to just above what it must hold within the pulse,
@@ -795,7 +811,11 @@ impl ShiftControl {
                 // through the new one while the oncoming element helps): the torque hole opens
                 // and closes as a ramp of bounded jerk. The limits narrow to that band, so that
                 // the controller's integral does not wind up against it.
-                let (lo, up) = Self::rate_band(fb, tr, cal, h, -help, hi);
+                let (lo, up) = if flare > 0.0 {
+                    (-help, hi)
+                } else {
+                    Self::rate_band(fb, tr, cal, h, -help, hi)
+                };
                 let u = speed_control(&mut tr.integral, e, h, base, lo, up, cal);
                 tr.last_demand = u;
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));

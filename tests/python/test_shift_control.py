@@ -63,9 +63,12 @@ def _start(md, name: str) -> float:
     return float(next(v.start for v in md.modelVariables if v.name == name))
 
 
-def run_shift(make_gearbox, a: int, b: int, te: float, rpm: float, t_run: float = 2.2) -> dict:
+def run_shift(make_gearbox, a: int, b: int, te: float, rpm: float, t_run: float = 2.2,
+              engine_torque=None) -> dict:
+    """One shift on the rig; `engine_torque(t)` replaces the constant `te` where given."""
+    extra = {} if engine_torque is None else {"engine_torque": engine_torque}
     dt = start_drivetrain(make_gearbox, a, rpm * RPM, Je=JE, Te=te, Jv=JV, road=(DRAG, 0.0, 0.0),
-                          name=f"shift-{a}{b}")
+                          name=f"shift-{a}{b}", **extra)
     dt.run(0.3 + t_run, {K0: {"gearDemand": b}})
     r = dt.result()
     dt.inst.free()
@@ -139,6 +142,21 @@ def test_rig_power_on_downshift_within_one_second(make_gearbox, gearbox_md, a, b
     timeout = _start(gearbox_md, "shift.inertiaPhaseTimeout")
     assert s["inertia"] < 0.5 * timeout, f"{name}: inertia phase {s['inertia']:.3f} s (timeout {timeout} s)"
     assert s["gear_after"] == b
+
+
+def test_kickdown_holds_an_engine_torque_that_arrives_during_the_shift(make_gearbox):
+    """The WLTC case (a 2 -> 1 kickdown during which the hybrid controller starts the engine):
+    the shift's torque caps are sized by the input torque at its start, 60 N m here, and 0.2 s
+    into the shift 240 N m arrive. The flare guard lets the caps grow with the flare beyond
+    twice the sync offset, so the flare stays within the 200 rpm target and the shift completes
+    within 1.0 s with one lock. (Without the guard the WLTC's such kickdown flared 1033 rpm and
+    took 2.0 s.)"""
+    t_jump = 0.3 + 0.2
+    s = run_shift(make_gearbox, 2, 1, 60.0, 1100.0,
+                  engine_torque=lambda t: 60.0 if t < t_jump else 240.0)
+    name = "power-on 2 -> 1 from 1100 rpm, 60 -> 240 N m 0.2 s into the shift"
+    check_targets(s, name, MAX_DURATION)
+    assert s["gear_after"] == 1
 
 
 # --------------------------------------------------------------------------------------------
