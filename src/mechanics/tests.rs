@@ -20,12 +20,15 @@ impl Run {
         }
     }
     fn step(&mut self, torque: &[f64], capacity: &[f64], h: f64) {
+        self.step_with_pairs(torque, capacity, &[], h);
+    }
+    fn step_with_pairs(&mut self, torque: &[f64], capacity: &[f64], pair_torque: &[f64], h: f64) {
         let inputs = StepInputs {
             torque,
             driven_speed: &[],
             capacity,
             static_capacity: capacity,
-            pair_torque: &[],
+            pair_torque,
         };
         solver::step(
             &self.net,
@@ -306,21 +309,7 @@ fn loss_pair_never_does_positive_work_when_the_motion_reverses_inside_a_step() {
             1.0,
             w0,
         )];
-        let inputs = StepInputs {
-            torque: &[0.0],
-            driven_speed: &[],
-            capacity: &[],
-            static_capacity: &[],
-            pair_torque: &pair,
-        };
-        solver::step(
-            &run.net,
-            &mut run.state,
-            &inputs,
-            h,
-            &mut run.ws,
-            &mut run.result,
-        );
+        run.step_with_pairs(&[0.0], &[], &pair, h);
         if w0 * run.state.omega[0] < 0.0 {
             reversals += 1;
         }
@@ -344,22 +333,8 @@ fn loss_pair_takes_its_full_loss_in_steady_motion() {
     net.torque_pair(a, b);
     let mut run = Run::new(net, vec![0.0, 100.0]);
     // −T on a, +T on b: T = −2 opposes ω_b − ω_a = 100 (and slows it by 2·(1/0.1 + 1/0.2)·h).
-    let inputs = StepInputs {
-        torque: &[0.0, 0.0],
-        driven_speed: &[],
-        capacity: &[],
-        static_capacity: &[],
-        pair_torque: &[-2.0],
-    };
     let h = 1e-3;
-    solver::step(
-        &run.net,
-        &mut run.state,
-        &inputs,
-        h,
-        &mut run.ws,
-        &mut run.result,
-    );
+    run.step_with_pairs(&[0.0, 0.0], &[], &[-2.0], h);
     let w1 = 100.0 - 2.0 * (1.0 / 0.1 + 1.0 / 0.2) * h;
     assert!((run.state.omega[1] - run.state.omega[0] - w1).abs() < 1e-12);
     let expected = -2.0 * 0.5 * (100.0 + w1) * h;

@@ -226,18 +226,12 @@ def hybrid_shift(make_hybrid, a: int, b: int, mg: float, v: float) -> dict:
     return last
 
 
-@pytest.mark.parametrize("a,b,mg,v", UPSHIFTS_PART_LOAD, ids=[f"{a}to{b}" for a, b, _, _ in UPSHIFTS_PART_LOAD])
-def test_part_load_upshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v):
-    last = hybrid_shift(make_hybrid, a, b, mg, v)
-    assert last["shiftCount"] == 1 and last["gear"] == b
-    assert last["lastShiftDuration"] <= MAX_DURATION
-    assert not last["lastShiftTieUp"]
-    assert 0.0 < last["lastShiftPeakJerk"] <= MAX_JERK, (
-        f"{a} -> {b} at MG {mg} N m, {v} m/s: peak jerk {last['lastShiftPeakJerk']:.1f} m/s3")
+PART_LOAD_MET = [("up", *c) for c in UPSHIFTS_PART_LOAD] + [("down", *c) for c in DOWNSHIFTS_PART_LOAD]
 
 
-@pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD, ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD])
-def test_part_load_power_on_downshift_jerk_of_the_default_vehicle(make_hybrid, a, b, mg, v):
+@pytest.mark.parametrize("kind,a,b,mg,v", PART_LOAD_MET, ids=[f"{k}-{a}to{b}" for k, a, b, _, _ in PART_LOAD_MET])
+def test_part_load_shift_jerk_of_the_default_vehicle(make_hybrid, kind, a, b, mg, v):
+    """Part-load upshifts, and the power-on downshifts that meet it, within 10 m/s3."""
     last = hybrid_shift(make_hybrid, a, b, mg, v)
     assert last["shiftCount"] == 1 and last["gear"] == b
     assert last["lastShiftDuration"] <= MAX_DURATION

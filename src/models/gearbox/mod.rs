@@ -334,10 +334,9 @@ impl Model for Gearbox {
             &mut model.ws,
             &mut model.result,
         );
-        model.transmission.start(
-            &model.state,
-            model.result.coupling_torque[output_coupling],
-        );
+        model
+            .transmission
+            .start(&model.state, model.result.coupling_torque[output_coupling]);
         log_event!(
             log,
             "start: gear {} engaged",

@@ -1025,9 +1025,7 @@ impl Model for HybridVehicle {
         );
         model.energies.initial_stored = model.stored_energy();
         let output_torque = model.output_torque();
-        model
-            .transmission
-            .start(&model.state, output_torque);
+        model.transmission.start(&model.state, output_torque);
         log_event!(
             log,
             "start: gear {}, K0 {}, vehicle at {:.2} m/s",
