@@ -154,8 +154,14 @@ impl Actuator {
         } else {
             0.0
         };
-        let imbalance = params.static_pressure(v0) - p_applied;
-        if imbalance.abs() <= band {
+        let p_static = params.static_pressure(v0);
+        let imbalance = p_static - p_applied;
+        // Round-off of the pressures (1e-9 of them, a few mPa at line pressure) counts as
+        // balance: a piston that has come to rest at the edge of its friction band otherwise
+        // stays a round-off beyond it and creeps by round-off every step through the segment
+        // search below.
+        let round_off = 1e-9 * (p_static.abs() + p_applied.abs());
+        if imbalance.abs() <= band + round_off {
             self.chamber_pressure = p_applied;
             return;
         }

@@ -4,6 +4,7 @@ pub mod battery;
 pub mod clutch_actuator;
 pub mod clutch_drag;
 pub mod engine_thermal;
+pub mod grade;
 pub mod ice;
 pub mod iso2631;
 pub mod lepelletier;

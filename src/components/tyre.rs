@@ -17,6 +17,7 @@
 //! Normal load of the driven (rear) axle with the load transfer under acceleration and on a
 //! grade: F_z = m·g·(s·cos θ + h·sin θ / L) + m·a·h/L.
 
+use super::grade::Grade;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -42,10 +43,14 @@ pub struct TyreParams {
 impl TyreParams {
     /// Normal load of the driven axle [N] at acceleration a [m/s²] on grade θ [rad].
     pub fn normal_load(&self, mass: f64, g: f64, grade: f64, acceleration: f64) -> f64 {
+        self.normal_load_at(mass, g, &Grade::new(grade), acceleration)
+    }
+
+    /// [`Self::normal_load`] with the grade's cosine and sine already computed.
+    pub fn normal_load_at(&self, mass: f64, g: f64, grade: &Grade, acceleration: f64) -> f64 {
         let transfer = self.cg_height / self.wheelbase;
         (mass
-            * (g * (self.load_share * libm::cos(grade) + transfer * libm::sin(grade))
-                + acceleration * transfer))
+            * (g * (self.load_share * grade.cos + transfer * grade.sin) + acceleration * transfer))
             .max(0.0)
     }
 

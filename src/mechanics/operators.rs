@@ -18,19 +18,24 @@ pub struct Operators {
     pub r: DMatrix<f64>,
     /// n × n: momentum-conserving projection of speeds onto the constraint set.
     pub q: DMatrix<f64>,
-    /// `p` and `r` row by row, contiguous, for the products of every step.
-    pub p_rows: Vec<f64>,
-    pub r_rows: Vec<f64>,
 }
 
-fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
-    let mut v = Vec::with_capacity(m.nrows() * m.ncols());
-    for i in 0..m.nrows() {
-        for j in 0..m.ncols() {
-            v.push(m[(i, j)]);
+/// y = M·x for a column-major matrix `m` (y.len() rows, x.len() columns), summed over the
+/// columns in order from −0.0, so every y[i] gets exactly the bits of the row's in-order dot
+/// product (`Iterator::sum` of f64 starts from −0.0 too). Column by column, the inner loop runs
+/// over independent rows and vectorizes; the row-by-row dot product cannot (its additions
+/// are one dependent chain).
+pub fn product(m: &[f64], x: &[f64], y: &mut [f64]) {
+    let rows = y.len();
+    y.fill(-0.0);
+    if rows == 0 {
+        return;
+    }
+    for (column, &xj) in m.chunks_exact(rows).zip(x) {
+        for (yi, &mij) in y.iter_mut().zip(column) {
+            *yi += mij * xj;
         }
     }
-    v
 }
 
 fn add_node(row: &mut [f64], node: Node, c: f64) {
@@ -177,12 +182,5 @@ pub fn compute(net: &Network, locked: &[bool], h: f64) -> Operators {
         let q = DMatrix::identity(n, n) - &minv * g.transpose() * gmg_pinv * &g;
         (r, q)
     };
-    let (p_rows, r_rows) = (row_major(&p), row_major(&r));
-    Operators {
-        p,
-        r,
-        q,
-        p_rows,
-        r_rows,
-    }
+    Operators { p, r, q }
 }

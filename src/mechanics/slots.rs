@@ -18,6 +18,9 @@ pub struct Slots {
     pub friction: Vec<(usize, usize)>,
     pub coupling: Vec<(usize, usize)>,
     pub pair: Vec<(usize, usize)>,
+    /// Coupling ends at driven nodes, in coupling order (end `a` before `b`): (coupling,
+    /// driven node, whether it is end `a`).
+    pub driven_coupling_ends: Vec<(usize, usize, bool)>,
 }
 
 fn shape(net: &Network) -> [usize; 5] {
@@ -58,6 +61,19 @@ impl Slots {
             friction: net.frictions.iter().map(|f| ends(f.a, f.b)).collect(),
             coupling: net.couplings.iter().map(|c| ends(c.a, c.b)).collect(),
             pair: net.torque_pairs.iter().map(|&(a, b)| ends(a, b)).collect(),
+            driven_coupling_ends: net
+                .couplings
+                .iter()
+                .enumerate()
+                .flat_map(|(k, c)| {
+                    let at = |node: Node, at_a: bool| match node {
+                        Node::Driven(j) => Some((k, j, at_a)),
+                        _ => None,
+                    };
+                    [at(c.a, true), at(c.b, false)]
+                })
+                .flatten()
+                .collect(),
         };
     }
 }
@@ -81,5 +97,6 @@ mod tests {
         assert_eq!(s.friction, vec![(0, 2)]);
         assert_eq!(s.coupling, vec![(1, 3)]);
         assert_eq!(s.pair, vec![(0, 1)]);
+        assert_eq!(s.driven_coupling_ends, vec![(0, 0, false)]);
     }
 }

@@ -165,8 +165,7 @@ impl Workspace {
     /// modes `mode` and step length h (the diagonal of the acceleration operator: the inverse
     /// of the inertia the body sees, the couplings taken implicit).
     pub fn mobility(&mut self, net: &Network, mode: &[FrictionMode], h: f64, i: usize) -> f64 {
-        let n = net.body_count();
-        self.operators(net, mode, h).p_rows[i * n + i]
+        self.operators(net, mode, h).p[(i, i)]
     }
 
     /// Sizes the scratch vectors for `net` (slots of the ground and driven nodes stay 0.0 in
@@ -279,7 +278,21 @@ impl NetworkState {
 
 /// Numerical zero for slip speeds, relative to the speeds in the system.
 fn slip_epsilon(omega: &[f64]) -> f64 {
-    1e-10 * (1.0 + omega.iter().fold(0.0f64, |m, w| m.max(w.abs())))
+    1e-10 * (1.0 + max_abs(omega))
+}
+
+/// Largest magnitude in `v` (0 when empty). The values are finite (the FMI layer rejects NaN),
+/// so a plain comparison gives the same maximum as folding with f64::max, without its NaN
+/// handling in the inner loops of every step.
+fn max_abs(v: &[f64]) -> f64 {
+    let mut m = 0.0f64;
+    for x in v {
+        let a = x.abs();
+        if a > m {
+            m = a;
+        }
+    }
+    m
 }
 
 /// Advances `state` by `h` seconds. `result` is overwritten.
@@ -428,18 +441,19 @@ fn stop_pairs(ws: &mut Workspace) {
 }
 
 impl StepResult {
+    /// Zeroes what a step accumulates (and what a step of zero length leaves unwritten); the
+    /// friction torques and the reactions, which every step and evaluation writes at its end,
+    /// are only sized.
     fn reset(&mut self, net: &Network) {
         let (n, nf, nc) = (net.body_count(), net.frictions.len(), net.couplings.len());
         for (v, len) in [
-            (&mut self.friction_torque, nf),
             (&mut self.friction_work, nf),
-            (&mut self.coupling_torque, nc),
             (&mut self.coupling_work, nc),
             (&mut self.coupling_damping, nc),
             (&mut self.external_work, n),
             (&mut self.driven_work, net.driven_count),
             (&mut self.pair_work, net.torque_pairs.len()),
-            (&mut self.constraint_reaction, net.constraints.len()),
+            (&mut self.coupling_torque, nc),
             (&mut self.acceleration, n),
         ] {
             if v.len() == len {
@@ -448,6 +462,12 @@ impl StepResult {
                 v.clear();
                 v.resize(len, 0.0);
             }
+        }
+        for (v, len) in [
+            (&mut self.friction_torque, nf),
+            (&mut self.constraint_reaction, net.constraints.len()),
+        ] {
+            v.resize(len, 0.0);
         }
         self.lock_events = 0;
         self.unresolved = false;
@@ -468,8 +488,10 @@ fn applied_torques(
     f[..n].copy_from_slice(inputs.torque);
     f[n..].fill(0.0);
     for (&(a, b), &t) in ws.slots.pair.iter().zip(&ws.pair) {
-        f[a] += -t;
-        f[b] += t;
+        if t != 0.0 {
+            f[a] += -t;
+            f[b] += t;
+        }
     }
     for (k, (c, &(a, b))) in net.couplings.iter().zip(&ws.slots.coupling).enumerate() {
         let w = ws.x[a] - ws.x[b];
@@ -510,13 +532,9 @@ fn solve(
     let mut a = std::mem::take(&mut ws.a);
     let mut lambda = std::mem::take(&mut ws.lambda);
     let ops = ws.operators(net, &state.mode, h);
-    for (ai, row) in a.iter_mut().zip(ops.p_rows.chunks_exact(n)) {
-        *ai = row.iter().zip(&f).map(|(x, y)| x * y).sum();
-    }
+    operators::product(ops.p.as_slice(), &f[..n], &mut a[..n]);
     lambda.resize(ops.r.nrows(), 0.0);
-    for (l, row) in lambda.iter_mut().zip(ops.r_rows.chunks_exact(n)) {
-        *l = row.iter().zip(&f).map(|(x, y)| x * y).sum();
-    }
+    operators::product(ops.r.as_slice(), &f[..n], &mut lambda);
     ws.eps = ws.eps_now;
     // Rows of the reactions: the permanent constraints, then the locked elements in order.
     ws.row_of.clear();
@@ -535,6 +553,7 @@ fn solve(
 }
 
 /// Torque element k passes from a to b in the current solution.
+#[inline(always)]
 fn element_torque(state: &NetworkState, inputs: &StepInputs, ws: &Workspace, k: usize) -> f64 {
     match state.mode[k] {
         FrictionMode::Locked => {
@@ -563,20 +582,19 @@ fn determine_modes(
 ) -> bool {
     let nf = net.frictions.len();
     let eps = ws.eps_now;
-    // An element with no capacity left is open, even if nothing has moved since it held.
+    // An element with no capacity left is open, even if nothing has moved since it held;
+    // elements at zero slip that can hold are tried locked first.
     for k in 0..nf {
-        if state.mode[k] == FrictionMode::Locked && inputs.static_capacity[k] <= 0.0 {
-            state.mode[k] = FrictionMode::Slipping;
-            state.direction[k] = 0.0;
-        }
-    }
-    // Elements at zero slip that can hold are tried locked first.
-    for k in 0..nf {
-        if state.mode[k] == FrictionMode::Slipping
-            && ws.slip[k].abs() <= eps
-            && inputs.static_capacity[k] > 0.0
-        {
-            state.mode[k] = FrictionMode::Locked;
+        let can_hold = inputs.static_capacity[k] > 0.0;
+        match state.mode[k] {
+            FrictionMode::Locked if !can_hold => {
+                state.mode[k] = FrictionMode::Slipping;
+                state.direction[k] = 0.0;
+            }
+            FrictionMode::Slipping if can_hold && ws.slip[k].abs() <= eps => {
+                state.mode[k] = FrictionMode::Locked;
+            }
+            _ => {}
         }
     }
     for _ in 0..(4 * nf + 4) {
@@ -609,7 +627,7 @@ fn determine_modes(
         // 2. An element slipping at zero slip must accelerate in its slip direction (beyond
         //    round-off of the accelerations).
         let n = net.body_count();
-        let acc_eps = 1e-9 * (1.0 + ws.a[..n].iter().fold(0.0f64, |m, x| m.max(x.abs())));
+        let acc_eps = 1e-9 * (1.0 + max_abs(&ws.a[..n]));
         let mut changed = false;
         for k in 0..nf {
             if state.mode[k] != FrictionMode::Slipping || ws.slip[k].abs() > eps {
@@ -670,21 +688,47 @@ fn advance(
             result.friction_work[k] += t * 0.5 * (w0 + w1) * dt;
         }
     }
-    for i in 0..n {
-        let w0 = state.omega[i];
-        state.omega[i] += ws.a[i] * dt;
-        result.external_work[i] += inputs.torque[i] * 0.5 * (w0 + state.omega[i]) * dt;
+    for (((w, &a), &torque), work) in state
+        .omega
+        .iter_mut()
+        .zip(&ws.a[..n])
+        .zip(inputs.torque)
+        .zip(result.external_work.iter_mut())
+    {
+        let w0 = *w;
+        *w += a * dt;
+        *work += torque * 0.5 * (w0 + *w) * dt;
     }
     // Speeds at the start of the interval in x0, at its end in x.
     std::mem::swap(&mut ws.x, &mut ws.x0);
     refresh(net, state, d, ws);
     let (x0, x) = (&ws.x0, &ws.x);
     for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
+        // A pair without torque does no work (adding its ±0 would leave the sum's bits as
+        // they are: it starts at +0).
+        let t = ws.pair[k];
+        if t == 0.0 {
+            continue;
+        }
         let w0 = x0[b] - x0[a];
         let w1 = x[b] - x[a];
-        result.pair_work[k] += ws.pair[k] * 0.5 * (w0 + w1) * dt;
+        result.pair_work[k] += t * 0.5 * (w0 + w1) * dt;
     }
-    for (k, (c, &(a, b))) in net.couplings.iter().zip(&ws.slots.coupling).enumerate() {
+    let full = dt == h;
+    let acc = &ws.a;
+    for ((((c, &(a, b)), twist), (t_out, work)), damping) in net
+        .couplings
+        .iter()
+        .zip(&ws.slots.coupling)
+        .zip(state.twist.iter_mut())
+        .zip(
+            result
+                .coupling_torque
+                .iter_mut()
+                .zip(result.coupling_work.iter_mut()),
+        )
+        .zip(result.coupling_damping.iter_mut())
+    {
         let w0 = x0[a] - x0[b];
         let w1 = x[a] - x[b];
         // Linearly implicit: the torque the accelerations were computed with is
@@ -692,23 +736,21 @@ fn advance(
         // h the operators assume. Over a full interval that is w1; over the part of a step
         // before an event it is not, and taking w1 there would make the coupling's work differ
         // from what it did to the bodies (the kinetic energy would not balance).
-        let w_h = if dt == h {
-            w1
-        } else {
-            w0 + h * (ws.a[a] - ws.a[b])
-        };
-        let t = c.stiffness * (state.twist[k] + h * w_h) + c.damping * w_h;
-        let phi1 = state.twist[k] + dt * w1;
-        state.twist[k] = phi1;
-        result.coupling_torque[k] = t;
-        result.coupling_work[k] += t * 0.5 * (w0 + w1) * dt;
-        result.coupling_damping[k] += c.damping * w1 * w1 * dt;
-        // The coupling pushes `a` with −t and `b` with +t: a driver at `b` receives t·ω, so it
-        // does −t·ω·dt of work on the network (and +t·ω·dt at `a`).
-        if let Node::Driven(j) = c.a {
+        let w_h = if full { w1 } else { w0 + h * (acc[a] - acc[b]) };
+        let phi = *twist;
+        let t = c.stiffness * (phi + h * w_h) + c.damping * w_h;
+        *twist = phi + dt * w1;
+        *t_out = t;
+        *work += t * 0.5 * (w0 + w1) * dt;
+        *damping += c.damping * w1 * w1 * dt;
+    }
+    // The coupling pushes `a` with −t and `b` with +t: a driver at `b` receives t·ω, so it
+    // does −t·ω·dt of work on the network (and +t·ω·dt at `a`).
+    for &(k, j, at_a) in &ws.slots.driven_coupling_ends {
+        let t = result.coupling_torque[k];
+        if at_a {
             result.driven_work[j] += t * d[j] * dt;
-        }
-        if let Node::Driven(j) = c.b {
+        } else {
             result.driven_work[j] -= t * d[j] * dt;
         }
     }

@@ -20,6 +20,7 @@ mod variables;
 use crate::components::battery::{Battery, BatteryParams};
 use crate::components::clutch_drag::DragLaw;
 use crate::components::engine_thermal::{EngineThermal, ThermalParams};
+use crate::components::grade::Grade;
 use crate::components::ice::{Ice, IceEvent, IceParams};
 use crate::components::lepelletier::Gear;
 use crate::components::mesh_loss::mesh_loss_torque;
@@ -161,6 +162,9 @@ pub struct HybridVehicle {
     omega0: Vec<f64>,
     #[serde(skip)]
     modes_before: Vec<FrictionMode>,
+    /// The road grade's cosine and sine, for the grade they were computed for.
+    #[serde(skip)]
+    grade: Option<Grade>,
 }
 
 /// How long `iceOn` may be set with the engine not firing before a warning [s]: a start by
@@ -218,20 +222,20 @@ impl HybridVehicle {
 
     /// Normal load of the driven axle now (the load transfer from the last step's
     /// acceleration).
-    fn driven_axle_load(&self, grade: f64) -> f64 {
+    fn driven_axle_load(&self, grade: &Grade) -> f64 {
         let a = self
             .result
             .acceleration
             .get(self.b.vehicle)
             .map_or(0.0, |x| x * self.vehicle.wheel_radius);
         self.tyre_params
-            .normal_load(self.vehicle.mass, GRAVITY, grade, a)
+            .normal_load_at(self.vehicle.mass, GRAVITY, grade, a)
     }
 
     /// Sets the capacities, external torques and pair torques of the coming network step.
     fn prepare_network_inputs(&mut self, values: &Values) {
+        let grade = Grade::cached(&mut self.grade, values.real(vars::ROAD_GRADE));
         let v = &self.vehicle;
-        let grade = values.real(vars::ROAD_GRADE);
         let w = &self.state.omega;
         // Friction elements.
         self.transmission
@@ -262,11 +266,11 @@ impl HybridVehicle {
         }
         self.capacity[self.e.brake] = self.brake_torque;
         self.static_capacity[self.e.brake] = self.brake_torque;
-        let rolling = v.mass * GRAVITY * v.rolling_resistance * libm::cos(grade) * v.wheel_radius;
+        let rolling = v.mass * GRAVITY * v.rolling_resistance * grade.cos * v.wheel_radius;
         self.capacity[self.e.rolling] = rolling;
         self.static_capacity[self.e.rolling] = rolling;
         if let Some(g) = self.e.grip {
-            let load = self.driven_axle_load(grade);
+            let load = self.driven_axle_load(&grade);
             let (peak, sliding) = self.tyre_params.capacities(load, self.vehicle.wheel_radius);
             self.capacity[g] = sliding;
             self.static_capacity[g] = peak;
@@ -279,7 +283,7 @@ impl HybridVehicle {
         self.torque[self.b.mg] = self.mg_torque;
         let speed = w[self.b.vehicle] * v.wheel_radius;
         let aero = 0.5 * v.air_density * v.drag_area * speed * speed.abs();
-        let climbing = v.mass * GRAVITY * libm::sin(grade);
+        let climbing = v.mass * GRAVITY * grade.sin;
         self.torque[self.b.vehicle] = -(aero + climbing) * v.wheel_radius;
         // Mesh losses: transmission, input planetary set, final drive (from the last reactions).
         self.pair_torque[..3].copy_from_slice(&self.transmission.loss_torque);
@@ -981,6 +985,7 @@ impl Model for HybridVehicle {
             ws: Workspace::default(),
             omega0: Vec::new(),
             modes_before: Vec::new(),
+            grade: None,
         };
         // Speeds consistent with the engaged gear and K0, the vehicle at its start speed and
         // the engine at rest.
