@@ -21,10 +21,11 @@ pub struct Operators {
 }
 
 /// y = M·x for a column-major matrix `m` (y.len() rows, x.len() columns), summed over the
-/// columns in order from −0.0, so every y[i] gets exactly the bits of the row's in-order dot
-/// product (`Iterator::sum` of f64 starts from −0.0 too). Column by column, the inner loop runs
-/// over independent rows and vectorizes; the row-by-row dot product cannot (its additions
-/// are one dependent chain).
+/// columns in order from −0.0, so every y[i] gets the bits of the row's in-order dot product
+/// (`Iterator::sum` of f64 starts from −0.0 too). Column by column, the inner loop runs over
+/// independent rows and vectorizes; the row-by-row dot product cannot (its additions are one
+/// dependent chain). A zero x[j] is skipped: its terms are ±0, which leave every sum's value
+/// as it is (only an exactly zero result may differ in its sign).
 pub fn product(m: &[f64], x: &[f64], y: &mut [f64]) {
     let rows = y.len();
     y.fill(-0.0);
@@ -32,6 +33,9 @@ pub fn product(m: &[f64], x: &[f64], y: &mut [f64]) {
         return;
     }
     for (column, &xj) in m.chunks_exact(rows).zip(x) {
+        if xj == 0.0 {
+            continue;
+        }
         for (yi, &mij) in y.iter_mut().zip(column) {
             *yi += mij * xj;
         }

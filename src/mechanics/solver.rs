@@ -329,12 +329,16 @@ pub fn step(
         // Earliest lock-up within the remaining time.
         let eps = ws.eps_now;
         let mut event: Option<(Event, f64)> = None;
-        for k in 0..nf {
-            if state.mode[k] != FrictionMode::Slipping {
+        for (k, ((mode, &(fa, fb)), &w)) in state
+            .mode
+            .iter()
+            .zip(&ws.slots.friction)
+            .zip(&ws.slip)
+            .enumerate()
+        {
+            if *mode != FrictionMode::Slipping {
                 continue;
             }
-            let (fa, fb) = ws.slots.friction[k];
-            let w = ws.slip[k];
             let dw = ws.a[fa] - ws.a[fb];
             if w.abs() > eps && w * dw < 0.0 {
                 let t = -w / dw;
@@ -421,21 +425,19 @@ enum Event {
 fn start_pairs(inputs: &StepInputs, ws: &mut Workspace) {
     ws.pair.clear();
     ws.pair.extend_from_slice(inputs.pair_torque);
-    ws.loss_pair.clear();
-    for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
-        let w = ws.x[b] - ws.x[a];
-        ws.loss_pair.push(ws.pair[k] * w < 0.0);
+    ws.loss_pair.resize(ws.pair.len(), false);
+    let x = &ws.x;
+    for ((loss, &(a, b)), &t) in ws.loss_pair.iter_mut().zip(&ws.slots.pair).zip(&ws.pair) {
+        *loss = t * (x[b] - x[a]) < 0.0;
     }
 }
 
 /// A loss pair stops acting once the relative speed it opposes is zero or has reversed.
 fn stop_pairs(ws: &mut Workspace) {
-    for (k, &(a, b)) in ws.slots.pair.iter().enumerate() {
-        if ws.loss_pair[k] && ws.pair[k] != 0.0 {
-            let w = ws.x[b] - ws.x[a];
-            if ws.pair[k] * w >= 0.0 {
-                ws.pair[k] = 0.0;
-            }
+    let x = &ws.x;
+    for ((t, &(a, b)), &loss) in ws.pair.iter_mut().zip(&ws.slots.pair).zip(&ws.loss_pair) {
+        if loss && *t != 0.0 && *t * (x[b] - x[a]) >= 0.0 {
+            *t = 0.0;
         }
     }
 }
@@ -493,25 +495,34 @@ fn applied_torques(
             f[b] += t;
         }
     }
-    for (k, (c, &(a, b))) in net.couplings.iter().zip(&ws.slots.coupling).enumerate() {
-        let w = ws.x[a] - ws.x[b];
+    let x = &ws.x;
+    for ((c, &(a, b)), &phi) in net
+        .couplings
+        .iter()
+        .zip(&ws.slots.coupling)
+        .zip(&state.twist)
+    {
+        let w = x[a] - x[b];
         // Explicit part of the implicit coupling torque k(φ + h·w) + c·w.
-        let t = c.stiffness * (state.twist[k] + h * w) + c.damping * w;
+        let t = c.stiffness * (phi + h * w) + c.damping * w;
         f[a] += -t;
         f[b] += t;
     }
     let eps = ws.eps_now;
-    for (k, &(a, b)) in ws.slots.friction.iter().enumerate() {
-        if state.mode[k] != FrictionMode::Slipping {
+    for ((((&(a, b), mode), &w), &direction), &capacity) in ws
+        .slots
+        .friction
+        .iter()
+        .zip(&state.mode)
+        .zip(&ws.slip)
+        .zip(&state.direction)
+        .zip(inputs.capacity)
+    {
+        if *mode != FrictionMode::Slipping {
             continue;
         }
-        let w = ws.slip[k];
-        let s = if w.abs() > eps {
-            w.signum()
-        } else {
-            state.direction[k]
-        };
-        let t = s * inputs.capacity[k];
+        let s = if w.abs() > eps { w.signum() } else { direction };
+        let t = s * capacity;
         f[a] += -t;
         f[b] += t;
     }
@@ -537,15 +548,15 @@ fn solve(
     operators::product(ops.r.as_slice(), &f[..n], &mut lambda);
     ws.eps = ws.eps_now;
     // Rows of the reactions: the permanent constraints, then the locked elements in order.
-    ws.row_of.clear();
+    ws.row_of.resize(state.mode.len(), usize::MAX);
     let mut next = net.constraints.len();
-    for m in &state.mode {
-        if *m == FrictionMode::Locked {
-            ws.row_of.push(next);
+    for (row, m) in ws.row_of.iter_mut().zip(&state.mode) {
+        *row = if *m == FrictionMode::Locked {
             next += 1;
+            next - 1
         } else {
-            ws.row_of.push(usize::MAX);
-        }
+            usize::MAX
+        };
     }
     ws.f = f;
     ws.a = a;
