@@ -186,9 +186,7 @@ impl Workspace {
     fn operators(&mut self, net: &Network, mode: &[FrictionMode], h: f64) -> &Operators {
         let mut mask = 0u64;
         for (k, m) in mode.iter().enumerate() {
-            if *m == FrictionMode::Locked {
-                mask |= 1 << k;
-            }
+            mask |= u64::from(*m == FrictionMode::Locked) << k;
         }
         // Without couplings the operators do not depend on the step length.
         let h_key = if net.couplings.is_empty() {
@@ -567,19 +565,27 @@ fn solve(
 #[inline(always)]
 fn element_torque(state: &NetworkState, inputs: &StepInputs, ws: &Workspace, k: usize) -> f64 {
     match state.mode[k] {
-        FrictionMode::Locked => {
-            0.0 - ws.lambda[ws.row_of[k]] // (0.0 − x: no negative zero)
-        }
-        FrictionMode::Slipping => {
-            let w = ws.slip[k];
-            let s = if w.abs() > ws.eps {
-                w.signum()
-            } else {
-                state.direction[k]
-            };
-            s * inputs.capacity[k]
-        }
+        FrictionMode::Locked => locked_torque(ws, ws.row_of[k]),
+        FrictionMode::Slipping => slipping_torque(state, inputs, ws, k),
     }
+}
+
+/// Torque of a locked element: its reaction (row `row` of the solution).
+#[inline(always)]
+fn locked_torque(ws: &Workspace, row: usize) -> f64 {
+    0.0 - ws.lambda[row] // (0.0 − x: no negative zero)
+}
+
+/// Torque of a slipping element: its kinetic capacity against the slip.
+#[inline(always)]
+fn slipping_torque(state: &NetworkState, inputs: &StepInputs, ws: &Workspace, k: usize) -> f64 {
+    let w = ws.slip[k];
+    let s = if w.abs() > ws.eps {
+        w.signum()
+    } else {
+        state.direction[k]
+    };
+    s * inputs.capacity[k]
 }
 
 /// Finds a consistent set of friction modes; returns false if it had to give up.
@@ -777,8 +783,18 @@ fn finish_outputs(
     ws: &Workspace,
     result: &mut StepResult,
 ) {
-    for k in 0..net.frictions.len() {
-        result.friction_torque[k] = element_torque(state, inputs, ws, k);
+    debug_assert_eq!(result.friction_torque.len(), net.frictions.len());
+    for (k, ((out, mode), &row)) in result
+        .friction_torque
+        .iter_mut()
+        .zip(&state.mode)
+        .zip(&ws.row_of)
+        .enumerate()
+    {
+        *out = match mode {
+            FrictionMode::Locked => locked_torque(ws, row),
+            FrictionMode::Slipping => slipping_torque(state, inputs, ws, k),
+        };
     }
     for (r, l) in result.constraint_reaction.iter_mut().zip(&ws.lambda) {
         *r = *l;
