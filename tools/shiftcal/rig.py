@@ -47,6 +47,13 @@ class Prepared:
     engine_rpm: float
     vehicle_speed: float
     full_load_torque: float
+    #: The steady operating point just before the demand, for the derived limits
+    #: (:mod:`shiftcal.bounds`): net engine and MG shaft torques, vehicle acceleration and
+    #: gearbox output speed.
+    ice_torque: float = 0.0
+    mg_torque: float = 0.0
+    acceleration: float = 0.0
+    output_speed: float = 0.0
 
 
 class RigError(RuntimeError):
@@ -180,7 +187,10 @@ class HybridRig(FmuSession):
         prepared = Prepared(state=self.fmu.getFMUstate(), time=t,
                             shift_count=int(self.get("shiftCount")),
                             engine_rpm=self.get("iceSpeed") * RPM,
-                            vehicle_speed=self.get("vehicleSpeed"), full_load_torque=full)
+                            vehicle_speed=self.get("vehicleSpeed"), full_load_torque=full,
+                            ice_torque=self.get("iceTorque"), mg_torque=self.get("mgTorque"),
+                            acceleration=self.get("vehicleAcceleration"),
+                            output_speed=self.get("gearboxOutputSpeed"))
         self.states[case.key] = prepared
         return prepared
 
@@ -191,7 +201,8 @@ class HybridRig(FmuSession):
         """Replays the case's shift with the given tunable parameters (the others at their
         start values) and returns the metrics of the shift by output name, plus ``locks`` (times
         the new gear locked), ``completed`` and the operating point (``engineRpm``,
-        ``vehicleSpeed``, ``fullLoadTorque``)."""
+        ``vehicleSpeed``, ``fullLoadTorque``, ``iceTorque``, ``mgTorque``, ``acceleration``,
+        ``outputSpeed``: steady values just before the demand)."""
         p = self.prepare(case)
         self.fmu.setFMUstate(p.state)
         values = self.default_tunables()
@@ -222,5 +233,7 @@ class HybridRig(FmuSession):
         if not completed:
             out["lastShiftDuration"] = math.inf
         out.update(locks=locks, completed=completed, engineRpm=p.engine_rpm,
-                   vehicleSpeed=p.vehicle_speed, fullLoadTorque=p.full_load_torque)
+                   vehicleSpeed=p.vehicle_speed, fullLoadTorque=p.full_load_torque,
+                   iceTorque=p.ice_torque, mgTorque=p.mg_torque, acceleration=p.acceleration,
+                   outputSpeed=p.output_speed)
         return out

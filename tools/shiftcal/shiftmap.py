@@ -5,10 +5,19 @@ Simulates every case of :func:`shiftcal.cases.shift_map_cases` (4 shift types x 
 
 * ``shiftmap.csv``: one row per shift: the case, the operating point, every ``lastShift*``
   output of the FMU (SI units as declared), the flare in rpm, the lock count, each target's
-  pass/fail, ``pass`` and the shift cost of the calibration objective;
+  pass/fail, ``pass`` and the shift cost of the calibration objective; and the derived limits
+  of :mod:`shiftcal.bounds`: ``jerkBound`` (the smallest peak jerk of any shift within the
+  duration target), ``jerkBoundMeasured`` (the same within the duration this shift took, which
+  it can never beat), ``durationBound`` (the shortest shift within the part-load jerk target; 0
+  at full load, where none is derived), ``jerkLimited`` / ``durationLimited`` (that target is
+  out of reach for any calibration) and ``failure``: empty for a pass, else ``beyond limit``
+  (every missed target is out of reach) or ``control shortfall``;
 * ``shiftmap.png`` (duration) and ``shiftmap-jerk.png`` (peak jerk): heat maps, one panel per
-  shift type (rows) and speed level (columns), gear pair against load; failed shifts marked;
-* ``summary.json``: counts and the worst cases, which are also printed.
+  shift type (rows) and speed level (columns), gear pair against load; failed shifts marked ✗,
+  shifts beyond the derived limit ⊘;
+* ``summary.json``: counts (failures split into beyond the derived limit and control
+  shortfall, the smallest margin of a measured shift over its bound) and the worst cases,
+  which are also printed.
 """
 
 from __future__ import annotations
@@ -25,7 +34,7 @@ from typing import Any, Sequence
 from .cases import LOADS, SPEED_LEVELS_RPM, ShiftCase, ShiftKind, pairs_of, shift_map_cases
 from .objective import Targets, checks, duration_of, flare_rpm, shift_cost
 from .model import ModelInfo
-from . import parallel
+from . import bounds, parallel
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_FMU = ROOT / "target" / "fmu" / "HybridVehicle.fmu"
@@ -77,8 +86,34 @@ def simulate(cases: Sequence[ShiftCase], fmu: Path, parameters: dict[str, Any],
         parallel.close(client)
 
 
+def bound_columns(case: ShiftCase, m: dict, driveline: bounds.Driveline, targets: Targets,
+                  ok: dict) -> dict[str, Any]:
+    """The derived-limit columns of one shift (module docstring)."""
+    op = bounds.operating_point(m)
+    b = bounds.bound_of(case, driveline, op, targets.max_duration, targets.max_jerk)
+    measured = duration_of(m) if m["completed"] else math.inf
+    jerk_limited = b.limited
+    duration_limited = b.part_load and b.duration_bound > targets.max_duration
+    missed = [k for k in ("duration_ok", "jerk_ok") if ok[k] is False]
+    others = [k for k, v in ok.items() if v is False and k not in ("duration_ok", "jerk_ok", "pass")]
+    limited = {"duration_ok": duration_limited, "jerk_ok": jerk_limited}
+    if ok["pass"]:
+        failure = ""
+    elif missed and not others and all(limited[k] for k in missed):
+        failure = "beyond limit"
+    else:
+        failure = "control shortfall"
+    return {
+        "jerkBound": b.jerk_bound,
+        "jerkBoundMeasured": bounds.jerk_bound(case, driveline, op, measured) if math.isfinite(measured) else 0.0,
+        "durationBound": b.duration_bound,
+        "jerkLimited": int(jerk_limited), "durationLimited": int(duration_limited),
+        "failure": failure,
+    }
+
+
 def rows_of(cases: Sequence[ShiftCase], results: Sequence[dict], metric_names: list[str],
-            targets: Targets) -> list[dict]:
+            targets: Targets, driveline: bounds.Driveline) -> list[dict]:
     rows = []
     for c, m in zip(cases, results):
         row: dict[str, Any] = {
@@ -91,8 +126,10 @@ def rows_of(cases: Sequence[ShiftCase], results: Sequence[dict], metric_names: l
         row["lastShiftDuration"] = duration_of(m) if m["completed"] else math.inf
         row["flareRpm"] = flare_rpm(m)
         row["locks"] = m["locks"]
-        row.update({k: ("" if v is None else int(v)) for k, v in checks(c, m, targets).items()})
+        ok = checks(c, m, targets)
+        row.update({k: ("" if v is None else int(v)) for k, v in ok.items()})
         row["cost"] = shift_cost(m, targets)
+        row.update(bound_columns(c, m, driveline, targets, ok))
         rows.append(row)
     return rows
 
@@ -131,7 +168,8 @@ def heat_maps(rows: list[dict], value: str, label: str, limit: float, path: Path
                         continue
                     grid[a, b] = min(r[value], vmax)
                     text = "timeout" if not r["completed"] else f"{r[value]:.2g}"
-                    ax.text(b, a, text + ("" if r["pass"] else "\n✗"), ha="center", va="center",
+                    mark = "" if r["pass"] else "\n⊘" if r["failure"] == "beyond limit" else "\n✗"
+                    ax.text(b, a, text + mark, ha="center", va="center",
                             fontsize=6, color="white" if grid[a, b] > 0.6 * vmax else "black")
             image = ax.imshow(grid, cmap="viridis", vmin=0.0, vmax=vmax, aspect="auto")
             ax.set_xticks(range(len(loads)), [f"{x:g}" for x in loads])
@@ -139,7 +177,7 @@ def heat_maps(rows: list[dict], value: str, label: str, limit: float, path: Path
             ax.set_title(f"{kind.value}, {speed} ({SPEED_LEVELS_RPM[speed]:.0f} rpm)", fontsize=9)
             if i == len(kinds) - 1:
                 ax.set_xlabel("load (fraction of full engine torque)")
-    fig.colorbar(image, ax=axes, shrink=0.6, label=f"{label} (target {limit:g}; ✗ fails a target)")
+    fig.colorbar(image, ax=axes, shrink=0.6, label=f"{label} (target {limit:g}; ✗ fails a target, ⊘ beyond the derived limit)")
     fig.suptitle(f"Shift map: {label}")
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -152,8 +190,21 @@ def summarize(rows: list[dict], worst: int = 10) -> dict:
 
     def short(r: dict) -> dict:
         keys = ["shiftType", "fromGear", "toGear", "load", "speedLevel", "lastShiftDuration",
-                "lastShiftPeakJerk", "flareRpm", "locks", "lastShiftTieUp", "pass", "cost"]
+                "lastShiftPeakJerk", "flareRpm", "locks", "lastShiftTieUp", "pass", "cost",
+                "jerkBound", "durationBound", "failure"]
         return {k: r[k] for k in keys}
+
+    def split(target: str, flag: str) -> dict:
+        failed = [r for r in rows if r[target] == 0]
+        beyond = [r for r in failed if r[flag]]
+        return {"failed": len(failed), "beyond_limit": len(beyond),
+                "control_shortfall": len(failed) - len(beyond),
+                "examples_beyond_limit": [short(r) for r in beyond[:5]]}
+
+    margins = [(r["lastShiftPeakJerk"] / r["jerkBoundMeasured"], r) for r in rows
+               if r["completed"] and r["jerkBoundMeasured"] > 0.0]
+    tightest = min(margins, key=lambda x: x[0]) if margins else None
+    part_rows = [r for r in rows if r["jerk_ok"] != ""]
 
     by_cost = sorted(rows, key=lambda r: -r["cost"])[:worst]
     part = [r for r in rows if r["jerk_ok"] != ""]
@@ -165,6 +216,17 @@ def summarize(rows: list[dict], worst: int = 10) -> dict:
         "longest": short(max(rows, key=lambda r: r["lastShiftDuration"])),
         "largest_part_load_jerk": short(max(part, key=lambda r: r["lastShiftPeakJerk"])) if part else None,
         "largest_flare": short(max(rows, key=lambda r: r["flareRpm"])),
+        "derived_limits": {
+            "jerk": split("jerk_ok", "jerkLimited"),
+            "duration": split("duration_ok", "durationLimited"),
+            "failures": {"beyond_limit": sum(1 for r in rows if r["failure"] == "beyond limit"),
+                         "control_shortfall": sum(1 for r in rows if r["failure"] == "control shortfall")},
+            "largest_jerk_bound": short(max(rows, key=lambda r: r["jerkBound"])),
+            "longest_part_load_duration_bound":
+                short(max(part_rows, key=lambda r: r["durationBound"])) if part_rows else None,
+            "smallest_measured_over_bound":
+                {"ratio": tightest[0], **short(tightest[1])} if tightest else None,
+        },
     }
 
 
@@ -179,6 +241,28 @@ def print_summary(s: dict) -> None:
         print(f"  {name:<34} {('timeout' if not math.isfinite(d) else f'{d:.3f}'):>6} "
               f"{r['lastShiftPeakJerk']:7.1f} {r['flareRpm']:6.0f} {r['locks']:5d} "
               f"{int(r['lastShiftTieUp']):3d} {r['cost']:7.2f}")
+    lim = s["derived_limits"]
+    for target in ("jerk", "duration"):
+        x = lim[target]
+        print(f"{target} target missed by {x['failed']}: {x['beyond_limit']} beyond the derived limit, "
+              f"{x['control_shortfall']} control shortfall")
+        for r in x["examples_beyond_limit"]:
+            print(f"  beyond the limit: {r['shiftType']} {r['fromGear']}->{r['toGear']} load {r['load']:g} "
+                  f"{r['speedLevel']}: bound {r['jerkBound']:.1f} m/s^3 within 1.0 s, "
+                  f"{r['durationBound']:.3f} s within the jerk target")
+    r = lim["largest_jerk_bound"]
+    print(f"largest derived jerk bound (within the duration target): {r['shiftType']} {r['fromGear']}->"
+          f"{r['toGear']} load {r['load']:g} {r['speedLevel']}: {r['jerkBound']:.2f} m/s^3 "
+          f"(measured {r['lastShiftPeakJerk']:.1f} m/s^3 in {r['lastShiftDuration']:.3f} s)")
+    r = lim["longest_part_load_duration_bound"]
+    if r:
+        print(f"longest derived duration bound (within the jerk target, part load): {r['shiftType']} "
+              f"{r['fromGear']}->{r['toGear']} load {r['load']:g} {r['speedLevel']}: "
+              f"{r['durationBound']:.3f} s (measured {r['lastShiftDuration']:.3f} s)")
+    r = lim["smallest_measured_over_bound"]
+    if r:
+        print(f"closest measured shift to its bound: {r['shiftType']} {r['fromGear']}->{r['toGear']} "
+              f"load {r['load']:g} {r['speedLevel']}: peak jerk {r['ratio']:.2f} x the bound at its duration")
     for key, what in [("longest", "longest shift"), ("largest_part_load_jerk", "largest part-load jerk"),
                       ("largest_flare", "largest flare")]:
         r = s[key]
@@ -213,7 +297,8 @@ def main(argv: list[str] | None = None) -> int:
     results = simulate(cases, a.fmu, parameters, None, a.workers, a.scheduler, not a.no_progress)
     wall = time.perf_counter() - t0
     targets = Targets()
-    rows = rows_of(cases, results, names, targets)
+    driveline = bounds.Driveline.from_parameters(bounds.parameters_of(ModelInfo(a.fmu), parameters))
+    rows = rows_of(cases, results, names, targets, driveline)
     write_csv(rows, a.out / "shiftmap.csv")
     heat_maps(rows, "lastShiftDuration", "shift duration s", targets.max_duration, a.out / "shiftmap.png")
     heat_maps(rows, "lastShiftPeakJerk", "peak jerk m/s³", targets.max_jerk, a.out / "shiftmap-jerk.png")

@@ -1,0 +1,343 @@
+"""Derived limits of the shift map (issue 11: "state where a target is physically out of reach").
+
+A shift must change the speed of everything that turns with the gearbox input by
+``dw = w_in(new gear) - w_in(old gear)``. In the inertia phase the input is decoupled from the
+vehicle by a slipping element, so the torque that changes its speed, ``J_in dw/dt``, passes
+through the controlling element to the wheels and appears in the vehicle's acceleration. The
+part-load targets ask for both: the shift within 1.0 s of the demand, and the filtered
+longitudinal jerk at most 10 m/s3. This module derives, for each map shift, from the FMU's
+parameters and the shift's steady operating point, how far any calibration can go:
+
+* :func:`jerk_bound`: the smallest peak jerk of *any* shift within a given duration;
+* :func:`duration_bound`: the shortest duration of any shift whose peak jerk stays within a
+  given limit.
+
+The two are the same inequality solved for the other variable, so at part load "the 1.0 s is
+out of reach within 10 m/s3" and "10 m/s3 is out of reach within 1.0 s" hold together
+(:attr:`Bound.limited`). A failure of such a shift is *beyond the derived limit*: no
+calibration of the pressure control meets both targets. Any other failure is a *control
+shortfall*.
+
+Model (each assumption says in which direction it errs; all keep the bound a lower bound
+except the two marked "approximation", which the map checks: a measured shift that beats the
+bound proves the bound wrong, :mod:`tests/python/test_shiftcal_bounds.py`):
+
+1. **Input inertia.** K0 closed locks the input planetary set (the map's operating points), so
+   engine, DMF, MG and carrier turn as one block:
+   ``J_in = ice.inertia + dmf.primaryInertia + dmf.secondaryInertia + mg.inertia +
+   inputPgs.carrierInertia`` (0.39 kg m2 by default). The gearbox members that also change
+   speed are left out (a smaller J_in: a lower bound). The DMF spring is taken as stiff
+   (approximation: its 13 Hz mode is short against an inertia phase of 0.3 s or more).
+2. **Input torque** ``T_in = iceTorque + mgTorque`` (the block), constant through the shift: the
+   map's rig holds both requests and does not act on ``torqueReductionRequest``.
+3. **Which element controls** the inertia phase (the one that slips with torque towards the new
+   speed): the oncoming element on a power-on upshift (ratio ``r_to``) and a coast downshift
+   (``r_to``); the off-going element on a kickdown (``r_from``; the oncoming one's help adds a
+   torque of the other sign at the larger ratio and only deepens the hole); either on a coast
+   upshift (both evaluated, the smaller bound kept). While element c slips, the vehicle sees
+   ``a = (T_c r_c k - R) / m_out`` and the input ``J_in dw/dt = T_in - T_c``, so the
+   acceleration differs from the level ``a_n = (T_in r_c k - R) / m_out`` by
+   ``-J_in (dw/dt) r_c k / m_out``, whose integral over the inertia phase is
+   ``A = J_in |dw| r_c k / m_out`` (m/s) - whatever the calibration does.
+   ``k = eta fd / r_wheel`` with ``eta`` the product of the final-drive and both mesh
+   efficiencies (the smallest transfer: a lower bound).
+4. **Masses.** ``m_out = vehicle.mass + (wheelCount wheelInertia + finalDrive.inertia fd^2) /
+   r_wheel^2`` (everything on the wheel side of the slipping element; the gearbox output members
+   are left out, < 0.1 %). In a locked gear g the input block turns with the vehicle:
+   ``m_g = m_out + J_in (r_g fd / r_wheel)^2``. The steady accelerations before and after the
+   shift are ``a0`` (measured at the operating point) and
+   ``a1 = (T_in r_to k - R) / m_to``, with the road load ``R`` taken from a0 (constant over the
+   shift: the speed changes by under 5 %). The efficiency in these levels is uncertain (it
+   depends on the gear and the direction of power flow, approximation): both ``eta`` and 1 are
+   evaluated and the smaller bound kept.
+5. **The speed step** ``|dw|`` is the sync step at the start speed, ``|r_to - r_from| w_out``,
+   corrected for the output's own speed change during the inertia phase: the input ends at
+   ``r_to w_out(end)``, and ``w_out`` moves by ``(fd / r_wheel)`` times the integral of the
+   acceleration, ``a_n T_i + A`` (sign included), ``T_i`` at most the whole duration; the
+   smaller |dw| of ``T_i = 0`` and ``T_i = duration`` is kept.
+6. **Jerk-limited profile.** Relative to a_n (sign chosen so the inertia pulse is positive),
+   the acceleration starts at ``e_s = s (a0 - a_n)``, ends at ``e_e = s (a1 - a_n)`` and must
+   contain a hump of area A, all within the duration D, with |de/dt| <= J. The largest area
+   any such profile can have above zero is that of the tent ``min(e_s + J t, e_e + J (D - t))``
+   (it bounds every such profile from above), peak ``p = (J D + e_s + e_e) / 2``, area
+   ``(p^2 - max(e_s, 0)^2 + p^2 - max(e_e, 0)^2) / (2 J)``. The smallest J whose tent holds A
+   is the bound (bisection: the area grows with J). With ``e_s = e_e = 0`` this is the closed
+   form ``J = 4 A / D^2`` of a symmetric triangle.
+7. **The jerk metric's filter.** ``lastShiftPeakJerk`` is the largest slope of the
+   acceleration through a first-order filter of ``gearbox.shift.jerkFilterTimeConstant``
+   ``tau`` (10 ms). For the filtered signal y, ``a - y = tau dy/dt`` exactly, so over the
+   inertia phase the area of y falls short of A by at most ``tau`` times the change of y, at
+   most ``tau p`` (no undershoot below the level, approximation), and y may still be above its
+   final value by ``tau J`` at the end. The bound is the tent argument applied to y:
+   area ``>= A - tau p`` and end value ``e_e + tau J``.
+
+The whole duration from the demand counts (no minimum fill time is deducted, although the
+oncoming element cannot carry torque before its piston reaches the plates): a lower bound.
+At full load the issue sets no jerk target, and without one the torque that can change the
+input speed is limited only by the elements' capacity: no duration bound is derived there
+(:attr:`Bound.duration_bound` is 0).
+
+Worked example, power-on upshift 1 -> 2 at half load, 2000 rpm in 2nd (the map's "power-on
+upshift 1->2 load 0.5 medium"): T_in = 165.6 N m, w_out = 2000 rpm / 2.341 = 89.5 rad/s,
+ratios 4.171 -> 2.341, |dw| ~ 1.83 x 89.5 = 164 rad/s. k = 0.97 x 0.985 x 0.985 x 3.5 / 0.36 =
+9.15 1/m, m_out = 2150 + (4 + 0.245) / 0.1296 = 2182.8 kg, A = 0.39 x 164 x 2.341 x 9.15 /
+2182.8 = 0.63 m/s (0.61 after the output's speed change). a0 = 5.3, a_n = 1.7 m/s2:
+the acceleration has to fall by 3.6 m/s2 *and* hold a hump of 0.61 m/s; within 1.0 s this
+needs J >= 11.8 m/s3 (see the test for the hand calculation): beyond the derived limit.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from .cases import ShiftCase, ShiftKind
+
+#: Parameters the bounds read (HybridVehicle names, SI units).
+PARAMETER_NAMES = (
+    "gearbox.pgs1.sunTeeth", "gearbox.pgs1.ringTeeth", "gearbox.ravigneaux.smallSunTeeth",
+    "gearbox.ravigneaux.largeSunTeeth", "gearbox.ravigneaux.ringTeeth",
+    "gearbox.pgs1.meshEfficiency", "gearbox.ravigneaux.meshEfficiency",
+    "finalDrive.ratio", "finalDrive.efficiency", "finalDrive.inertia",
+    "vehicle.mass", "vehicle.wheelRadius", "vehicle.wheelInertia", "vehicle.wheelCount",
+    "ice.inertia", "dmf.primaryInertia", "dmf.secondaryInertia", "mg.inertia",
+    "inputPgs.carrierInertia", "gearbox.shift.jerkFilterTimeConstant",
+    "road.frictionCoefficient", "vehicle.drivenAxleLoadShare", "vehicle.cgHeight", "vehicle.wheelbase",
+)
+GRAVITY = 9.80665
+
+
+def lepelletier_ratio(gear: int, pgs1_sun: float, pgs1_ring: float, small_sun: float,
+                      large_sun: float, ring: float) -> float:
+    """Input over output speed of ``gear`` 1..6 (the Lepelletier closed forms of the spec,
+    section 4: PGS1 with its sun held feeds the Ravigneaux set at i0 = 1 + sun/ring)."""
+    i0 = 1.0 + pgs1_sun / pgs1_ring
+    return {
+        1: i0 * ring / small_sun,
+        2: i0 * (1.0 + large_sun / small_sun) / (1.0 + large_sun / ring),
+        3: i0,
+        4: 1.0 / (1.0 - (small_sun / ring) * (1.0 - 1.0 / i0)),
+        5: 1.0 / (1.0 + (large_sun / ring) * (1.0 - 1.0 / i0)),
+        6: 1.0 / (1.0 + large_sun / ring),
+    }[gear]
+
+
+@dataclass(frozen=True)
+class Driveline:
+    """What the bounds need of the vehicle, from its parameters (see the module docstring)."""
+
+    ratios: dict[int, float]
+    final_drive: float
+    wheel_radius: float
+    efficiency: float  # final drive x both mesh efficiencies
+    input_inertia: float  # kg m2, the K0-locked input block
+    out_mass: float  # kg, vehicle plus everything on the wheel side of the gearbox
+    filter_time: float  # s, the jerk metric's filter
+    body_mass: float  # kg, vehicle.mass
+    grip: float  # road.frictionCoefficient (peak)
+    axle_share: float  # static share of the weight on the driven axle
+    transfer: float  # cgHeight / wheelbase
+
+    @staticmethod
+    def from_parameters(p: Mapping[str, Any]) -> "Driveline":
+        """``p``: parameter values by name (the modelDescription start values, overridden by
+        the vehicle file), at least :data:`PARAMETER_NAMES`."""
+        missing = [n for n in PARAMETER_NAMES if n not in p]
+        if missing:
+            raise KeyError(f"parameters missing for the derived limits: {missing}")
+        f = {n: float(p[n]) for n in PARAMETER_NAMES}
+        ratios = {g: lepelletier_ratio(g, f["gearbox.pgs1.sunTeeth"], f["gearbox.pgs1.ringTeeth"],
+                                       f["gearbox.ravigneaux.smallSunTeeth"],
+                                       f["gearbox.ravigneaux.largeSunTeeth"],
+                                       f["gearbox.ravigneaux.ringTeeth"]) for g in range(1, 7)}
+        r, fd = f["vehicle.wheelRadius"], f["finalDrive.ratio"]
+        wheel_side = f["vehicle.wheelCount"] * f["vehicle.wheelInertia"] + f["finalDrive.inertia"] * fd * fd
+        return Driveline(
+            ratios=ratios, final_drive=fd, wheel_radius=r,
+            efficiency=f["finalDrive.efficiency"] * f["gearbox.pgs1.meshEfficiency"]
+            * f["gearbox.ravigneaux.meshEfficiency"],
+            input_inertia=f["ice.inertia"] + f["dmf.primaryInertia"] + f["dmf.secondaryInertia"]
+            + f["mg.inertia"] + f["inputPgs.carrierInertia"],
+            out_mass=f["vehicle.mass"] + wheel_side / (r * r),
+            filter_time=f["gearbox.shift.jerkFilterTimeConstant"],
+            body_mass=f["vehicle.mass"], grip=f["road.frictionCoefficient"],
+            axle_share=f["vehicle.drivenAxleLoadShare"],
+            transfer=f["vehicle.cgHeight"] / f["vehicle.wheelbase"],
+        )
+
+    def grip_limits(self, road: float) -> tuple[float, float]:
+        """Smallest and largest vehicle acceleration the driven axle's grip allows against the
+        road load ``road`` (N): ``|F| <= mu N`` with the axle load
+        ``N = m g share + m a h / L`` and ``a = (F - road) / m``."""
+        mu, g, m = self.grip, GRAVITY, self.body_mass
+        a_max = (mu * g * self.axle_share - road / m) / (1.0 - mu * self.transfer)
+        a_min = -(mu * g * self.axle_share + road / m) / (1.0 + mu * self.transfer)
+        return a_min, a_max
+
+    def locked_mass(self, gear: int) -> float:
+        """Effective mass in a locked gear: the input block turns with the vehicle."""
+        g = self.ratios[gear] * self.final_drive / self.wheel_radius
+        return self.out_mass + self.input_inertia * g * g
+
+
+@dataclass(frozen=True)
+class OperatingPoint:
+    """The steady state just before the demand (the rig's ``iceTorque + mgTorque``,
+    ``vehicleAcceleration``, ``gearboxOutputSpeed``)."""
+
+    input_torque: float  # N m at the gearbox input
+    acceleration: float  # m/s2
+    output_speed: float  # rad/s, gearbox output
+
+
+@dataclass(frozen=True)
+class Pulse:
+    """The jerk-limited profile problem of one shift (module docstring, items 3-6), relative
+    to the level a_n and signed so that the inertia pulse is positive."""
+
+    area: float  # A, m/s
+    start: float  # e_s, m/s2
+    end: float  # e_e, m/s2
+    cap: float = math.inf  # the grip limit on the pulse's side, m/s2
+
+
+def tent_area(jerk: float, duration: float, start: float, end: float,
+              cap: float = math.inf) -> tuple[float, float]:
+    """Largest area above zero of a profile from ``start`` to ``end`` within ``duration`` with
+    slope at most ``jerk`` and values at most ``cap``, and the (capped) tent's peak; area -1
+    where the slope cannot even join the end points."""
+    if jerk <= 0.0 or jerk * duration < abs(end - start):
+        return -1.0, max(start, end)
+    p = 0.5 * (jerk * duration + start + end)
+    if p <= 0.0:
+        return 0.0, p
+    area = (2.0 * p * p - max(start, 0.0) ** 2 - max(end, 0.0) ** 2) / (2.0 * jerk)
+    cap = max(cap, start, end)
+    if p > cap:  # the tent's tip above the cap: a triangle of height p - cap, base 2 (p - cap) / J
+        area -= (p - cap) ** 2 / jerk
+        p = cap
+    return area, p
+
+
+def _feasible(pulse: Pulse, jerk: float, duration: float, tau: float) -> bool:
+    """Whether a filtered profile of peak slope ``jerk`` fits the pulse within ``duration``
+    (module docstring, items 6 and 7)."""
+    area, peak = tent_area(jerk, duration, pulse.start, pulse.end + tau * jerk, pulse.cap)
+    return area >= pulse.area - tau * max(peak, 0.0)
+
+
+def min_jerk(pulse: Pulse, duration: float, tau: float) -> float:
+    """The smallest peak jerk (m/s3) of any profile that fits the pulse within ``duration``."""
+    if duration <= 0.0:
+        return math.inf
+    lo, hi = 0.0, 1.0
+    while not _feasible(pulse, hi, duration, tau):
+        hi *= 2.0
+        if hi > 1e7:
+            return math.inf
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if _feasible(pulse, mid, duration, tau) else (mid, hi)
+    return hi
+
+
+def min_duration(pulse: Pulse, jerk: float, tau: float) -> float:
+    """The shortest duration (s) in which a profile of peak jerk ``jerk`` fits the pulse."""
+    lo, hi = 0.0, 1.0
+    while not _feasible(pulse, jerk, hi, tau):
+        hi *= 2.0
+        if hi > 1e4:
+            return math.inf
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if _feasible(pulse, jerk, mid, tau) else (mid, hi)
+    return hi
+
+
+def controlling_ratios(kind: ShiftKind, r_from: float, r_to: float) -> list[float]:
+    """Ratio of the element(s) that can control the inertia phase (module docstring, item 3)."""
+    if kind is ShiftKind.POWER_ON_DOWN:
+        return [r_from]
+    if kind is ShiftKind.COAST_UP:
+        return [r_from, r_to]
+    return [r_to]
+
+
+def pulses(case: ShiftCase, d: Driveline, op: OperatingPoint, duration: float) -> list[Pulse]:
+    """Every variant of the profile problem (controlling element, efficiency in the levels,
+    inertia-phase length for the output's speed change) whose bound is evaluated; the smallest
+    bound of them is the shift's (module docstring, items 3-5)."""
+    r_from, r_to = d.ratios[case.from_gear], d.ratios[case.to_gear]
+    fd_r = d.final_drive / d.wheel_radius
+    d0 = (r_to - r_from) * op.output_speed
+    sigma = 1.0 if d0 >= 0.0 else -1.0
+    s = -sigma  # the input speeds up (sigma > 0): the pulse is a dip in acceleration
+    out = []
+    for r_c in controlling_ratios(case.kind, r_from, r_to):
+        c = d.input_inertia * r_c * d.efficiency * fd_r / d.out_mass  # A per rad/s
+        for eta in (d.efficiency, 1.0, 1.0 / d.efficiency):
+            t = op.input_torque * eta * fd_r
+            road = t * r_from - op.acceleration * d.locked_mass(case.from_gear)
+            a1 = (t * r_to - road) / d.locked_mass(case.to_gear)
+            a_n = (t * r_c - road) / d.out_mass
+            a_min, a_max = d.grip_limits(road)
+            cap = a_max - a_n if s > 0 else a_n - a_min
+            for t_i in (0.0, duration):
+                dw = (abs(d0) + sigma * r_to * fd_r * a_n * t_i) / (1.0 + r_to * fd_r * c)
+                dw = max(dw, 0.0)
+                out.append(Pulse(area=c * dw, start=s * (op.acceleration - a_n), end=s * (a1 - a_n),
+                                 cap=cap))
+    return out
+
+
+@dataclass(frozen=True)
+class Bound:
+    """The derived limits of one shift."""
+
+    jerk_bound: float  # m/s3: no shift within ``max_duration`` has a smaller peak jerk
+    duration_bound: float  # s: no shift within ``max_jerk`` is shorter (0: none derived)
+    part_load: bool
+    max_duration: float
+    max_jerk: float
+
+    @property
+    def limited(self) -> bool:
+        """The part-load targets cannot both be met (no calibration can)."""
+        return self.part_load and self.jerk_bound > self.max_jerk
+
+
+def jerk_bound(case: ShiftCase, d: Driveline, op: OperatingPoint, duration: float) -> float:
+    """The smallest peak filtered jerk of any shift of ``case`` completing within
+    ``duration`` (module docstring)."""
+    return min(min_jerk(p, duration, d.filter_time) for p in pulses(case, d, op, duration))
+
+
+def duration_bound(case: ShiftCase, d: Driveline, op: OperatingPoint, jerk: float) -> float:
+    """The shortest duration of any shift of ``case`` whose peak filtered jerk is at most
+    ``jerk``. The output's speed change (item 5) is taken over a 2 s inertia phase, longer than
+    any bound found, so the |dw| used is never too large."""
+    return min(min_duration(p, jerk, d.filter_time) for p in pulses(case, d, op, 2.0))
+
+
+def bound_of(case: ShiftCase, d: Driveline, op: OperatingPoint, max_duration: float,
+             max_jerk: float) -> Bound:
+    part = case.part_load
+    return Bound(
+        jerk_bound=jerk_bound(case, d, op, max_duration),
+        duration_bound=duration_bound(case, d, op, max_jerk) if part else 0.0,
+        part_load=part, max_duration=max_duration, max_jerk=max_jerk,
+    )
+
+
+def operating_point(metrics: Mapping[str, Any]) -> OperatingPoint:
+    """The operating point of a rig result (:meth:`shiftcal.rig.HybridRig.shift`)."""
+    return OperatingPoint(input_torque=float(metrics["iceTorque"]) + float(metrics["mgTorque"]),
+                          acceleration=float(metrics["acceleration"]),
+                          output_speed=float(metrics["outputSpeed"]))
+
+
+def parameters_of(info: Any, overrides: Mapping[str, Any]) -> dict[str, float]:
+    """The values of :data:`PARAMETER_NAMES`: ``overrides`` (the vehicle file) where given,
+    else the FMU's start values (``info``: a :class:`shiftcal.model.ModelInfo`)."""
+    return {n: float(overrides[n]) if n in overrides else float(info[n].start) for n in PARAMETER_NAMES}
