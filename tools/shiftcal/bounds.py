@@ -48,8 +48,8 @@ bound proves the bound wrong, :mod:`tests/python/test_shiftcal_bounds.py`):
    shift are ``a0`` (measured at the operating point) and
    ``a1 = (T_in r_to k - R) / m_to``, with the road load ``R`` taken from a0 (constant over the
    shift: the speed changes by under 5 %). The efficiency in these levels is uncertain (it
-   depends on the gear and the direction of power flow, approximation): both ``eta`` and 1 are
-   evaluated and the smaller bound kept.
+   depends on the gear and the direction of power flow, approximation): ``eta``, 1 and ``1 / eta``
+   are evaluated and the smallest bound kept.
 5. **The speed step** ``|dw|`` is the sync step at the start speed, ``|r_to - r_from| w_out``,
    corrected for the output's own speed change during the inertia phase: the input ends at
    ``r_to w_out(end)``, and ``w_out`` moves by ``(fd / r_wheel)`` times the integral of the
@@ -62,7 +62,9 @@ bound proves the bound wrong, :mod:`tests/python/test_shiftcal_bounds.py`):
    (it bounds every such profile from above), peak ``p = (J D + e_s + e_e) / 2``, area
    ``(p^2 - max(e_s, 0)^2 + p^2 - max(e_e, 0)^2) / (2 J)``. The smallest J whose tent holds A
    is the bound (bisection: the area grows with J). With ``e_s = e_e = 0`` this is the closed
-   form ``J = 4 A / D^2`` of a symmetric triangle.
+   form ``J = 4 A / D^2`` of a symmetric triangle. The driven axle's grip caps the profile on
+   the pulse's side (:meth:`Driveline.grip_limits`: ``|F| <= mu N``, rear-axle load
+   ``N = m g share + m a h / L``), which cuts the tent's tip off: area less ``(p - cap)^2 / J``.
 7. **The jerk metric's filter.** ``lastShiftPeakJerk`` is the largest slope of the
    acceleration through a first-order filter of ``gearbox.shift.jerkFilterTimeConstant``
    ``tau`` (10 ms). For the filtered signal y, ``a - y = tau dy/dt`` exactly, so over the
@@ -77,13 +79,23 @@ At full load the issue sets no jerk target, and without one the torque that can 
 input speed is limited only by the elements' capacity: no duration bound is derived there
 (:attr:`Bound.duration_bound` is 0).
 
-Worked example, power-on upshift 1 -> 2 at half load, 2000 rpm in 2nd (the map's "power-on
-upshift 1->2 load 0.5 medium"): T_in = 165.6 N m, w_out = 2000 rpm / 2.341 = 89.5 rad/s,
-ratios 4.171 -> 2.341, |dw| ~ 1.83 x 89.5 = 164 rad/s. k = 0.97 x 0.985 x 0.985 x 3.5 / 0.36 =
-9.15 1/m, m_out = 2150 + (4 + 0.245) / 0.1296 = 2182.8 kg, A = 0.39 x 164 x 2.341 x 9.15 /
-2182.8 = 0.63 m/s (0.61 after the output's speed change). a0 = 5.3, a_n = 1.7 m/s2:
-the acceleration has to fall by 3.6 m/s2 *and* hold a hump of 0.61 m/s; within 1.0 s this
-needs J >= 11.8 m/s3 (see the test for the hand calculation): beyond the derived limit.
+Worked example, the map's "power-on upshift 1->2 load 0.5 medium" (2026-12-20 map): steady
+before the demand T_in = 163.7 N m (engine; MG 0), a0 = 1.883 m/s2, w_out = 104.53 rad/s;
+ratios 3.5304 -> 2.1397, so the sync step is 1.3907 x 104.53 = 145.4 rad/s. J_in = 0.39 kg m2,
+m_out = 2150 + (4 x 1.0 + 0.02 x 3.5^2) / 0.36^2 = 2182.75 kg, eta = 0.97 x 0.985 x 0.985 =
+0.9363, k = eta x 3.5 / 0.36 = 9.103 1/m: A per rad/s c = 0.39 x 2.1397 x 9.103 / 2182.75 =
+3.48e-3, and with the output's speed change over a 1.0 s inertia phase |dw| = 112.4 rad/s,
+A = 0.391 m/s. The locked masses are m_1 = 2642.2 and m_2 = 2351.5 kg; with the levels at
+efficiency 1/eta the acceleration starts e_s = 0.687 m/s2 above a_n and ends 0.086 below it.
+The tent needs J >= 0.93 m/s3 to hold A within 1.0 s (filter included), and at 10 m/s3 the
+shift could be as short as 0.285 s. Measured with the default calibration: 25.8 m/s3 in
+0.746 s, a control shortfall by a factor 28.
+
+What the bounds say about the map (2026-12-20, default vehicle and calibration): the largest
+jerk bound within 1.0 s is 4.3 m/s3 (coast 2->1 at full coast load, high speed) and the longest
+part-load duration bound within 10 m/s3 is 0.57 s (kickdown 2->1 at 0.75 load, high speed):
+no part-load shift is beyond the derived limit; its failures are control shortfalls. The
+closest any measured shift comes to its bound is 3.2 x (kickdown 4->2 at 0.75 load, high).
 """
 
 from __future__ import annotations
