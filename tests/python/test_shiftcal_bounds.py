@@ -68,6 +68,24 @@ def test_grip_cap_turns_the_triangle_into_a_trapezoid():
     assert bounds.min_jerk(pulse, 1.0, 0.0) == pytest.approx(2.5, rel=1e-9)
 
 
+def test_kickdown_knee_makes_the_deviation_beyond_it_worth_less():
+    # knee 0.5 m/s2, beyond it half the worth (r_from / r_to = 0.5), A = 0.4 m/s, D = 1 s,
+    # triangle of peak x = J / 2: area 2 G(x) / J with G(x) = 0.125 + 0.5 y + 0.25 y^2,
+    # y = x - 0.5; 2 G / J = 0.4 -> 0.25 y^2 + 0.1 y - 0.075 = 0 -> y = 0.38310, J = 1.76619
+    # (1.6 without the knee).
+    pulse = bounds.Pulse(area=0.4, start=0.0, end=0.0, knee=0.5, beyond=0.5)
+    assert bounds.min_jerk(pulse, 1.0, 0.0) == pytest.approx(1.76619, rel=1e-5)
+
+
+def test_zero_load_power_on_downshift_is_bounded_as_the_coast_downshift(lossless):
+    """The same physical shift (the input torque is the engine's drag) gets the same bound
+    whatever its label."""
+    op = bounds.OperatingPoint(input_torque=-24.0, acceleration=-0.77, output_speed=450.0)
+    on = bounds.jerk_bound(ShiftCase(ShiftKind.POWER_ON_DOWN, 6, 4, 0.0, "high"), lossless, op, 1.0)
+    coast = bounds.jerk_bound(ShiftCase(ShiftKind.COAST_DOWN, 6, 4, 0.0, "high"), lossless, op, 1.0)
+    assert on == coast
+
+
 def test_filter_only_lowers_the_bound_and_by_little():
     pulse = bounds.Pulse(area=0.3, start=0.2, end=-0.05)
     raw, filtered = bounds.min_jerk(pulse, 1.0, 0.0), bounds.min_jerk(pulse, 1.0, 0.01)

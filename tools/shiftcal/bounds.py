@@ -31,10 +31,16 @@ bound proves the bound wrong, :mod:`tests/python/test_shiftcal_bounds.py`):
 2. **Input torque** ``T_in = iceTorque + mgTorque`` (the block), constant through the shift: the
    map's rig holds both requests and does not act on ``torqueReductionRequest``.
 3. **Which element controls** the inertia phase (the one that slips with torque towards the new
-   speed): the oncoming element on a power-on upshift (ratio ``r_to``) and a coast downshift
-   (``r_to``); the off-going element on a kickdown (``r_from``; the oncoming one's help adds a
-   torque of the other sign at the larger ratio and only deepens the hole); either on a coast
-   upshift (both evaluated, the smaller bound kept). While element c slips, the vehicle sees
+   speed), from the direction of the speed change and the sign of T_in (not the case's label:
+   at zero load the map's "power-on" downshift runs with the engine's drag and is a coast
+   downshift): the input slowing (upshift) with T_in >= 0, the oncoming element (ratio
+   ``r_to``); with T_in < 0 either (the off-going may release, the oncoming pull; both
+   evaluated, the smaller bound kept); the input speeding up (downshift) with T_in <= 0, the
+   oncoming element (``r_to``); with T_in > 0 the off-going element releases (``r_from``),
+   but at most T_in: a deviation beyond ``T_in r_from k / m_out`` needs the oncoming element's
+   help, which takes torque from the output at the larger ratio, so beyond that knee each m/s2
+   of deviation is worth only ``r_from / r_to`` of the area (:meth:`Pulse.worth`). While
+   element c slips, the vehicle sees
    ``a = (T_c r_c k - R) / m_out`` and the input ``J_in dw/dt = T_in - T_c``, so the
    acceleration differs from the level ``a_n = (T_in r_c k - R) / m_out`` by
    ``-J_in (dw/dt) r_c k / m_out``, whose integral over the inertia phase is
@@ -71,7 +77,9 @@ bound proves the bound wrong, :mod:`tests/python/test_shiftcal_bounds.py`):
    inertia phase the area of y falls short of A by at most ``tau`` times the change of y, at
    most ``tau p`` (no undershoot below the level, approximation), and y may still be above its
    final value by ``tau J`` at the end. The bound is the tent argument applied to y:
-   area ``>= A - tau p`` and end value ``e_e + tau J``.
+   area ``>= A - tau p`` and end value ``e_e + tau J``. The tyre's relaxation (its length over
+   the speed, about 20 ms at 10 m/s) is a further lag of the same kind between the wheel torque
+   and the vehicle's acceleration; it is not modelled (approximation).
 
 The whole duration from the demand counts (no minimum fill time is deducted, although the
 oncoming element cannot carry torque before its piston reaches the plates): a lower bound.
@@ -212,30 +220,52 @@ class Pulse:
     start: float  # e_s, m/s2
     end: float  # e_e, m/s2
     cap: float = math.inf  # the grip limit on the pulse's side, m/s2
+    #: Deviation up to which the pulse is bought at the controlling ratio (a kickdown's
+    #: off-going element can release at most T_in); beyond it each m/s2 buys only ``beyond``
+    #: of the area (the oncoming element's help at the larger ratio: r_from / r_to).
+    knee: float = math.inf
+    beyond: float = 1.0
+
+    def worth(self, e: float) -> float:
+        """Area rate of a deviation e (m/s2 -> m/s per s)."""
+        if e <= 0.0:
+            return 0.0
+        return e if e <= self.knee else self.knee + self.beyond * (e - self.knee)
+
+    def worth_integral(self, e: float) -> float:
+        """The integral of :meth:`worth` from 0 to e."""
+        if e <= 0.0:
+            return 0.0
+        if e <= self.knee:
+            return 0.5 * e * e
+        x = e - self.knee
+        return 0.5 * self.knee * self.knee + self.knee * x + 0.5 * self.beyond * x * x
 
 
 def tent_area(jerk: float, duration: float, start: float, end: float,
-              cap: float = math.inf) -> tuple[float, float]:
-    """Largest area above zero of a profile from ``start`` to ``end`` within ``duration`` with
-    slope at most ``jerk`` and values at most ``cap``, and the (capped) tent's peak; area -1
-    where the slope cannot even join the end points."""
+              cap: float = math.inf, pulse: "Pulse | None" = None) -> tuple[float, float]:
+    """Largest area above zero (weighted by ``pulse.worth`` where given) of a profile from
+    ``start`` to ``end`` within ``duration`` with slope at most ``jerk`` and values at most
+    ``cap``, and the (capped) tent's peak; area -1 where the slope cannot even join the end
+    points. Each ramp from u to p contributes (G(p) - G(max(u, 0))) / J, G the integral of the
+    worth; a tip cut off by the cap is a plateau of width 2 (p_tent - cap) / J."""
     if jerk <= 0.0 or jerk * duration < abs(end - start):
         return -1.0, max(start, end)
-    p = 0.5 * (jerk * duration + start + end)
-    if p <= 0.0:
-        return 0.0, p
-    area = (2.0 * p * p - max(start, 0.0) ** 2 - max(end, 0.0) ** 2) / (2.0 * jerk)
-    cap = max(cap, start, end)
-    if p > cap:  # the tent's tip above the cap: a triangle of height p - cap, base 2 (p - cap) / J
-        area -= (p - cap) ** 2 / jerk
-        p = cap
+    p_tent = 0.5 * (jerk * duration + start + end)
+    if p_tent <= 0.0:
+        return 0.0, p_tent
+    weight = pulse or Pulse(area=0.0, start=start, end=end)
+    p = min(p_tent, max(cap, start, end))
+    g = weight.worth_integral
+    area = (2.0 * g(p) - g(start) - g(end)) / jerk
+    area += weight.worth(p) * 2.0 * (p_tent - p) / jerk
     return area, p
 
 
 def _feasible(pulse: Pulse, jerk: float, duration: float, tau: float) -> bool:
     """Whether a filtered profile of peak slope ``jerk`` fits the pulse within ``duration``
     (module docstring, items 6 and 7)."""
-    area, peak = tent_area(jerk, duration, pulse.start, pulse.end + tau * jerk, pulse.cap)
+    area, peak = tent_area(jerk, duration, pulse.start, pulse.end + tau * jerk, pulse.cap, pulse)
     return area >= pulse.area - tau * max(peak, 0.0)
 
 
@@ -267,13 +297,13 @@ def min_duration(pulse: Pulse, jerk: float, tau: float) -> float:
     return hi
 
 
-def controlling_ratios(kind: ShiftKind, r_from: float, r_to: float) -> list[float]:
-    """Ratio of the element(s) that can control the inertia phase (module docstring, item 3)."""
-    if kind is ShiftKind.POWER_ON_DOWN:
-        return [r_from]
-    if kind is ShiftKind.COAST_UP:
-        return [r_from, r_to]
-    return [r_to]
+def controlling_ratios(r_from: float, r_to: float, input_torque: float) -> list[float]:
+    """Ratio of the element(s) that can control the inertia phase (module docstring, item 3),
+    from the direction of the speed change and the sign of the input torque (not the case's
+    label: a zero-load "power-on" downshift with the engine's drag is a coast downshift)."""
+    if r_to > r_from:  # downshift: the input speeds up
+        return [r_from] if input_torque > 0.0 else [r_to]
+    return [r_from, r_to] if input_torque < 0.0 else [r_to]
 
 
 def pulses(case: ShiftCase, d: Driveline, op: OperatingPoint, duration: float) -> list[Pulse]:
@@ -286,7 +316,7 @@ def pulses(case: ShiftCase, d: Driveline, op: OperatingPoint, duration: float) -
     sigma = 1.0 if d0 >= 0.0 else -1.0
     s = -sigma  # the input speeds up (sigma > 0): the pulse is a dip in acceleration
     out = []
-    for r_c in controlling_ratios(case.kind, r_from, r_to):
+    for r_c in controlling_ratios(r_from, r_to, op.input_torque):
         c = d.input_inertia * r_c * d.efficiency * fd_r / d.out_mass  # A per rad/s
         for eta in (d.efficiency, 1.0, 1.0 / d.efficiency):
             t = op.input_torque * eta * fd_r
@@ -295,11 +325,15 @@ def pulses(case: ShiftCase, d: Driveline, op: OperatingPoint, duration: float) -
             a_n = (t * r_c - road) / d.out_mass
             a_min, a_max = d.grip_limits(road)
             cap = a_max - a_n if s > 0 else a_n - a_min
+            # a kickdown's off-going element releases at most T_in: beyond, the oncoming helps
+            knee = (op.input_torque * r_c * d.efficiency * fd_r / d.out_mass
+                    if r_to > r_from and r_c == r_from else math.inf)
+            beyond = r_from / r_to if math.isfinite(knee) else 1.0
             for t_i in (0.0, duration):
                 dw = (abs(d0) + sigma * r_to * fd_r * a_n * t_i) / (1.0 + r_to * fd_r * c)
                 dw = max(dw, 0.0)
                 out.append(Pulse(area=c * dw, start=s * (op.acceleration - a_n), end=s * (a1 - a_n),
-                                 cap=cap))
+                                 cap=cap, knee=knee, beyond=beyond))
     return out
 
 
