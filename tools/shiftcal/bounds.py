@@ -101,7 +101,7 @@ shift could be as short as 0.285 s. Measured with the default calibration: 25.8 
 
 What the bounds say about the map (2026-12-20, default vehicle and calibration): the largest
 jerk bound within 1.0 s is 4.3 m/s3 (coast 2->1 at full coast load, high speed) and the longest
-part-load duration bound within 10 m/s3 is 0.57 s (kickdown 2->1 at 0.75 load, high speed):
+part-load duration bound within 10 m/s3 is 0.575 s (kickdown 2->1 at 0.25 load, high speed):
 no part-load shift is beyond the derived limit; its failures are control shortfalls. The
 closest any measured shift comes to its bound is 3.2 x (kickdown 4->2 at 0.75 load, high).
 """
