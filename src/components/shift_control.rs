@@ -641,14 +641,27 @@ impl ShiftControl {
                 let target = w_from + (w_to - w_from) * smooth_step(x)
                     - dir * cal.sync_speed_tolerance * smooth_step(past_end);
                 let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
-                // A power-on upshift asks the engine for a torque reduction; a coast shift has
-                // no engine torque to reduce.
+                // A power-on upshift asks the engine for a torque reduction (the spec's fraction
+                // of the reference torque, held through the phase); a coast shift has no engine
+                // torque to reduce.
                 let reduction = if tr.power_on && dir > 0.0 {
                     cal.torque_reduction_fraction * t_ref
                 } else {
                     0.0
                 };
-                let carried = if tr.power_on { t_ref - reduction } else { 0.0 };
+                // What the oncoming element carries besides the inertia torque: the engine
+                // torque in a power-on upshift (less the reduction), the engine's drag in a
+                // coast downshift (the element pulls the input up against it; without it in the
+                // feedforward the integral had to build it up, and the capacity fell at the
+                // start of the phase and rang the driveline), nothing in a power-off upshift,
+                // where the drag helps. It starts from the torque phase's margin, which fades
+                // along the trajectory rather than stepping off.
+                let load = if (tr.power_on && dir > 0.0) || dir < 0.0 {
+                    t_ref
+                } else {
+                    0.0
+                };
+                let carried = load * (1.0 + cal.torque_margin * (1.0 - smooth_step(x))) - reduction;
                 let base =
                     carried + (reduction + cal.inertia_phase_margin * t_ref) * smooth_step_rate(x);
                 let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
