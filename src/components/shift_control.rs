@@ -782,7 +782,14 @@ impl ShiftControl {
                 let u =
                     t_ref * (1.0 + cal.torque_margin) - cal.downshift_torque_rate / r_from * since;
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
-                tr.last_demand = u;
+                // The capacity lags the command by the valve and piston (some 20–30 ms), so at
+                // the breakaway the command is already that lag times the ramp rate below the
+                // load, and the speed controller, whose demand starts from the last one and
+                // moves at the torque rate, kept it there: the capacity went on falling to the
+                // command within the lag, a torque drop of up to half the load in some 20 ms
+                // (kickdown 4 -> 3 at 1/4 load: 16 m/s³, ringing the tyre tread). Held, the
+                // element carries the input torque: the demand restarts from that.
+                tr.last_demand = u.max(fb.drive_torque.abs().min(hi));
                 if !tr.filled && fb.chamber_pressure[n] >= cal.fill_detection_pressure {
                     tr.filled = true;
                 }
