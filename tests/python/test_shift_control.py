@@ -206,10 +206,13 @@ def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):
 UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0), (5, 6, 30.0, 25.0)]
 # Power-on downshifts: the output torque comes back as a ramp at shift.downshiftTorqueRate while
 # the oncoming element still slips forward, and it locks along a smooth step (10.3 -> 8.6 m/s3 on
-# 6 -> 5 with rigid tyres). Not yet met: 3 -> 2 (42 -> 10.25 m/s3 rigid, 12.1 with the tyres' slip,
-# the default) and 4 -> 3 (20 -> 15.2 rigid, 18.0 with slip); there the peak is where the
-# off-going element breaks away, its torque falling faster than the demand's ramp, and the tread
-# compliance then rings.
+# 6 -> 5 with rigid tyres). Not yet met: 3 -> 2 (42 -> 10.25 m/s3 rigid; with the tyres' slip, the
+# default, 12.1, and 11.95 since the speed controller restarts from the held load at the breakaway)
+# and 4 -> 3 (20 -> 15.2 rigid; 18.0 -> 15.35 with slip). On 4 -> 3 the peak is where the off-going
+# element breaks away: its capacity, lagging the falling command by the valve and piston, keeps
+# falling for some 20 ms after it, and the tread compliance then rings. On 3 -> 2 it is the
+# handover ramp's start and end, where its rate steps and rings the tread (easing that rate over
+# 30 ms gives 9.3 m/s3 but adds 30 ms: the Gearbox rig's 2 -> 1 then takes 1.010 s).
 DOWNSHIFTS_PART_LOAD = [(6, 5, 30.0, 25.0)]
 DOWNSHIFTS_PART_LOAD_NOT_MET = [(3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
 
@@ -241,9 +244,8 @@ def test_part_load_shift_jerk_of_the_default_vehicle(make_hybrid, kind, a, b, mg
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "not met: measured 12.1 (3->2) and 18.0 m/s3 (4->3) with the default (slipping) tyres; the peak "
-    "is where the off-going element breaks away, its torque falling faster than the rate-limited "
-    "demand"))
+    "not met: measured 11.95 (3->2) and 15.35 m/s3 (4->3) with the default (slipping) tyres; the "
+    "peaks are the handover ramp's ends (3->2) and the off-going element's breakaway (4->3)"))
 @pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_NOT_MET,
                          ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_NOT_MET])
 def test_part_load_power_on_downshift_jerk_not_yet_met(make_hybrid, a, b, mg, v):
