@@ -208,7 +208,8 @@ UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0
 # the oncoming element still slips forward, and it locks along a smooth step (10.3 -> 8.6 m/s3 on
 # 6 -> 5 with rigid tyres). Not yet met: 3 -> 2 (42 -> 10.25 m/s3 rigid; with the tyres' slip, the
 # default, 12.1, and 11.95 since the speed controller restarts from the held load at the breakaway)
-# and 4 -> 3 (20 -> 15.2 rigid; 18.0 -> 15.35 with slip). On 4 -> 3 the peak is where the off-going
+# and 4 -> 3 (20 -> 15.2 rigid; 15.35 with slip, measured on 9abc800 and unchanged since; the
+# 18.0 quoted before was stale). On 4 -> 3 the peak is where the off-going
 # element breaks away: its capacity, lagging the falling command by the valve and piston, keeps
 # falling for some 20 ms after it, and the tread compliance then rings. On 3 -> 2 it is the
 # handover ramp's start and end, where its rate steps and rings the tread (easing that rate over
