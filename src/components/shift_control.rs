@@ -641,14 +641,27 @@ impl ShiftControl {
                 let target = w_from + (w_to - w_from) * smooth_step(x)
                     - dir * cal.sync_speed_tolerance * smooth_step(past_end);
                 let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
-                // A power-on upshift asks the engine for a torque reduction; a coast shift has
-                // no engine torque to reduce.
+                // A power-on upshift asks the engine for a torque reduction (the spec's fraction
+                // of the reference torque, held through the phase); a coast shift has no engine
+                // torque to reduce.
                 let reduction = if tr.power_on && dir > 0.0 {
                     cal.torque_reduction_fraction * t_ref
                 } else {
                     0.0
                 };
-                let carried = if tr.power_on { t_ref - reduction } else { 0.0 };
+                // What the oncoming element carries besides the inertia torque: the engine
+                // torque in a power-on upshift (less the reduction), the engine's drag in a
+                // coast downshift (the element pulls the input up against it; without it in the
+                // feedforward the integral had to build it up, and the capacity fell at the
+                // start of the phase and rang the driveline), nothing in a power-off upshift,
+                // where the drag helps. It starts from the torque phase's margin, which fades
+                // along the trajectory rather than stepping off.
+                let load = if (tr.power_on && dir > 0.0) || dir < 0.0 {
+                    t_ref
+                } else {
+                    0.0
+                };
+                let carried = load * (1.0 + cal.torque_margin * (1.0 - smooth_step(x))) - reduction;
                 let base =
                     carried + (reduction + cal.inertia_phase_margin * t_ref) * smooth_step_rate(x);
                 let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
@@ -769,7 +782,14 @@ impl ShiftControl {
                 let u =
                     t_ref * (1.0 + cal.torque_margin) - cal.downshift_torque_rate / r_from * since;
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
-                tr.last_demand = u;
+                // The capacity lags the command by the valve and piston (some 20–30 ms), so at
+                // the breakaway the command is already that lag times the ramp rate below the
+                // load, and the speed controller, whose demand starts from the last one and
+                // moves at the torque rate, kept it there: the capacity went on falling to the
+                // command within the lag, a torque drop of up to half the load in some 20 ms
+                // (kickdown 4 -> 3 at 1/4 load: 16 m/s³, ringing the tyre tread). Held, the
+                // element carries the input torque: the demand restarts from that.
+                tr.last_demand = u.max(fb.drive_torque.abs().min(hi));
                 if !tr.filled && fb.chamber_pressure[n] >= cal.fill_detection_pressure {
                     tr.filled = true;
                 }
