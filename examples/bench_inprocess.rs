@@ -5,7 +5,12 @@
 //! cargo xtask dist                                   # builds target/fmu/*.fmu
 //! cargo run --release --example bench_inprocess      # full run (~200k steps per case)
 //! cargo run --release --example bench_inprocess -- --quick
+//! cargo run --release --example bench_inprocess -- --quick --baseline DIR [--baseline-speed X]
 //! ```
+//!
+//! `--baseline DIR` compares the FMUs in DIR (e.g. built from an older commit, see
+//! `cargo xtask bench --baseline-rev REV`) with the current ones, interleaved in one run
+//! ([`baseline`]); without it the output is the single-set report below.
 //!
 //! The FMU directory can be overridden with `POWERTRAIN_FMU_DIR` (default `<workspace>/target/fmu`).
 //! The FMU binary itself is whatever `cargo xtask dist` packaged; the profile of this example only
@@ -22,6 +27,9 @@ use fmi::fmi2::binding::{fmi2Boolean, fmi2ValueReference};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
+
+#[path = "bench_inprocess/baseline.rs"]
+mod baseline;
 
 type BoxError = Box<dyn Error>;
 type Driver = fn(&Fmi2Import, &Options, &mut Report) -> Result<(), BoxError>;
@@ -49,31 +57,81 @@ struct Options {
     steps: u64,
     batches: u64,
     warmup_steps: u64,
-    /// Repetitions of each scenario (wall-time measurements).
+    /// Repetitions of each scenario (wall-time measurements); with `--baseline`, the rounds of
+    /// the closed loop.
     scenario_runs: usize,
+    /// `--baseline DIR`: compare against the FMUs in DIR, interleaved ([`baseline`]).
+    baseline: Option<PathBuf>,
+    /// `--baseline-speed X`: the baseline's closed-loop × real time on a quiet machine.
+    baseline_speed: Option<f64>,
+    /// `--baseline-drop-missing`: run the baseline without the parameters it does not have.
+    baseline_drop_missing: bool,
 }
+
+const USAGE: &str = "\
+usage: bench_inprocess [--quick] [--baseline DIR [--baseline-speed X] [--baseline-drop-missing]]
+
+  --quick                  fewer steps and runs (20k steps per case, 3 runs/rounds)
+  --baseline DIR           run the HybridVehicle cases and the closed-loop WLTC on the FMUs in
+                           DIR (e.g. built from an older commit) and on the current ones,
+                           interleaved in one run, and report current/baseline per case
+  --baseline-speed X       the baseline's closed-loop × real time measured on a quiet machine:
+                           also print the current build's figure scaled by the measured ratio
+                           (an estimate)
+  --baseline-drop-missing  run the baseline closed loop without the parameters of the parameter
+                           file it does not have (listed), instead of skipping the case
+";
 
 impl Options {
     fn from_args() -> Result<Self, BoxError> {
+        Self::parse(std::env::args().skip(1))
+    }
+
+    fn parse(args: impl IntoIterator<Item = String>) -> Result<Self, BoxError> {
         let mut opts = Options {
             steps: 200_000,
             batches: 20,
             warmup_steps: 20_000,
             scenario_runs: 5,
+            baseline: None,
+            baseline_speed: None,
+            baseline_drop_missing: false,
         };
-        for arg in std::env::args().skip(1) {
+        let mut args = args.into_iter();
+        while let Some(arg) = args.next() {
+            let mut value = |name: &str| {
+                args.next()
+                    .ok_or_else(|| format!("{name} needs a value (try --help)"))
+            };
             match arg.as_str() {
                 "--quick" => {
                     opts.steps = 20_000;
                     opts.warmup_steps = 2_000;
                     opts.scenario_runs = 3;
                 }
+                "--baseline" => opts.baseline = Some(PathBuf::from(value("--baseline")?)),
+                "--baseline-speed" => {
+                    let text = value("--baseline-speed")?;
+                    let x: f64 = text
+                        .parse()
+                        .ok()
+                        .filter(|x: &f64| x.is_finite() && *x > 0.0)
+                        .ok_or_else(|| {
+                            format!("--baseline-speed: {text:?} is not a positive number")
+                        })?;
+                    opts.baseline_speed = Some(x);
+                }
+                "--baseline-drop-missing" => opts.baseline_drop_missing = true,
                 "-h" | "--help" => {
-                    println!("usage: bench_inprocess [--quick]");
+                    print!("{USAGE}");
                     std::process::exit(0);
                 }
                 other => return Err(format!("unknown argument {other:?} (try --help)").into()),
             }
+        }
+        if opts.baseline.is_none() && (opts.baseline_speed.is_some() || opts.baseline_drop_missing)
+        {
+            return Err("--baseline-speed and --baseline-drop-missing need --baseline DIR".into());
         }
         Ok(opts)
     }
@@ -1020,28 +1078,37 @@ fn hybrid_phase_at(pos: u64, period: u64, starts: &[u64]) -> (usize, u64) {
     (idx, next)
 }
 
+/// Runs the drive pattern for `n` steps from the instance's current step; the inputs of a phase
+/// are set (outside the timed region) when it begins. Returns the time spent in doStep.
+fn hybrid_run_pattern(
+    v: &HybridVrs,
+    period: u64,
+    starts: &[u64],
+    cs: &mut Cs,
+    n: u64,
+) -> Result<Duration, BoxError> {
+    let mut spent = Duration::ZERO;
+    let mut left = n;
+    while left > 0 {
+        let pos = cs.k % period;
+        let (idx, next) = hybrid_phase_at(pos, period, starts);
+        if pos == starts[idx] {
+            v.apply(cs, &HYBRID_PATTERN[idx])?;
+        }
+        let chunk = (next - pos).min(left);
+        spent += cs.timed_steps(chunk)?;
+        left -= chunk;
+    }
+    Ok(spent)
+}
+
 fn bench_hybrid(import: &Fmi2Import, opts: &Options, report: &mut Report) -> Result<(), BoxError> {
     const FMU: &str = "HybridVehicle";
     let v = HybridVrs::new(import)?;
     let (period, starts) = hybrid_phase_steps();
 
-    // Runs the pattern for `n` steps from the instance's current step; the inputs of a phase
-    // are set (outside the timed region) when it begins. Returns the time spent in doStep.
-    let run_pattern = |cs: &mut Cs, n: u64| -> Result<Duration, BoxError> {
-        let mut spent = Duration::ZERO;
-        let mut left = n;
-        while left > 0 {
-            let pos = cs.k % period;
-            let (idx, next) = hybrid_phase_at(pos, period, &starts);
-            if pos == starts[idx] {
-                v.apply(cs, &HYBRID_PATTERN[idx])?;
-            }
-            let chunk = (next - pos).min(left);
-            spent += cs.timed_steps(chunk)?;
-            left -= chunk;
-        }
-        Ok(spent)
-    };
+    let run_pattern =
+        |cs: &mut Cs, n: u64| hybrid_run_pattern(&v, period, &starts, cs, n);
 
     // --- The drive pattern (headline of this model) -----------------------------------------
     // At least one whole period is timed, so that every phase is in the mean.
@@ -1356,6 +1423,10 @@ fn main() -> Result<(), BoxError> {
         opts.batches,
         opts.warmup_steps
     );
+
+    if let Some(base) = &opts.baseline {
+        return baseline::run(&opts, &dir, base);
+    }
 
     let mut report = Report::default();
     let mut failures = Vec::new();
