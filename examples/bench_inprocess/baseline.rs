@@ -3,9 +3,16 @@
 //!
 //! The shared machine's speed drifts by up to 3× between hours, so absolute figures from
 //! different runs cannot be compared; a baseline timed alongside, round by round, can. Both
-//! sides run in every round (the order alternates, ABBA..., so that a steady drift within a
-//! round does not favour one side), and each round gives one current/baseline ratio; the
-//! ratio reported is their median, the spread their min–max.
+//! sides run in every round (the order alternates, B C / C B, so that a drift within a round
+//! does not favour one side), and each round gives one current/baseline ratio; the ratio
+//! reported is their median, the spread their min–max (and interquartile range).
+//!
+//! Other users' processes preempt ours. The doStep cases are therefore timed in short rounds
+//! ([`CHUNK_STEPS`], about a millisecond) and a round counts only if neither side was switched
+//! out during its timed stretch (the timeslice counter of /proc/thread-self/schedstat did not
+//! move). A closed-loop round lasts seconds and is always preempted: it is measured on the
+//! thread's on-CPU time (schedstat's run time, updated at least every scheduler tick, so
+//! within a few ms over several seconds) as well as on the wall clock.
 
 use fmi::fmi2::schema::Fmi2ModelDescription;
 use serde_json::Value as Json;
@@ -15,9 +22,61 @@ use super::*;
 /// Issue 12's performance budget: the in-process HybridVehicle step (scripted drive, h = 1 ms).
 const BUDGET_HYBRID_NS: f64 = 1500.0;
 
+/// Steps per side per round in the doStep cases: short enough that most rounds run without a
+/// preemption on a loaded machine, long enough that the clock reads do not matter.
+const CHUNK_STEPS: u64 = 250;
+
+/// Fewest clean rounds for a doStep case to be judged on clean rounds only.
+const MIN_CLEAN_ROUNDS: usize = 5;
+
+/// This thread's scheduler statistics: (on-CPU time in ns, timeslices run so far).
+fn schedstat() -> Option<(u64, u64)> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let mut fields = text.split_whitespace().map(str::parse::<u64>);
+    let run_ns = fields.next()?.ok()?;
+    let _wait_ns = fields.next()?;
+    let slices = fields.next()?.ok()?;
+    Some((run_ns, slices))
+}
+
+/// One side's timed stretch of one round.
+#[derive(Clone, Copy)]
+struct Sample {
+    /// Wall time of the stretch.
+    wall: f64,
+    /// On-CPU time of the thread over the stretch (`None`: schedstat unreadable).
+    cpu: Option<f64>,
+    /// The thread was not switched out during the stretch (`false` if unknown).
+    clean: bool,
+}
+
+/// Times `f` (which returns the wall time of its timed part), with the scheduler statistics
+/// read just outside it.
+fn sample(f: impl FnOnce() -> Result<Duration, BoxError>) -> Result<Sample, BoxError> {
+    let before = schedstat();
+    let wall = f()?.as_secs_f64();
+    let after = schedstat();
+    Ok(match (before, after) {
+        (Some((r0, s0)), Some((r1, s1))) => Sample {
+            wall,
+            cpu: Some(r1.saturating_sub(r0) as f64 * 1e-9),
+            clean: s1 == s0,
+        },
+        _ => Sample {
+            wall,
+            cpu: None,
+            clean: false,
+        },
+    })
+}
+
 /// One case measured on both sides: per-round figures (ns per step) of each.
 struct Paired {
     case: String,
+    /// Which time the figures are: "wall", "on-CPU", "wall, clean rounds".
+    clock: &'static str,
+    /// Rounds run (the figures may hold only the clean ones).
+    rounds: usize,
     steps_per_round: u64,
     base: Vec<f64>,
     cur: Vec<f64>,
@@ -40,14 +99,30 @@ impl Paired {
             r.iter().copied().fold(0.0, f64::max),
         )
     }
+
+    /// 25th and 75th percentiles of the per-round ratios (nearest rank).
+    fn quartiles(&self) -> (f64, f64) {
+        let mut r = self.ratios();
+        r.sort_by(f64::total_cmp);
+        let at = |q: f64| r[((q * (r.len() - 1) as f64).round() as usize).min(r.len() - 1)];
+        if r.is_empty() {
+            (f64::NAN, f64::NAN)
+        } else {
+            (at(0.25), at(0.75))
+        }
+    }
 }
 
-/// The closed loop's wall-time figures of both sides (the per-step rows live in a [`Paired`]).
+/// The closed loop's × real time of both sides (the per-step rows live in [`Paired`]s).
 struct LoopResult {
     sim_time: f64,
     base_rtf: f64,
     cur_rtf: f64,
+    /// From on-CPU time: what a quiet machine would show, roughly.
+    cpu_rtf: Option<(f64, f64)>,
+    /// current/baseline used for the scaled figure (on-CPU if available, else wall).
     ratio: f64,
+    ratio_clock: &'static str,
 }
 
 #[derive(Default)]
@@ -59,27 +134,53 @@ struct Comparison {
     notes: Vec<String>,
 }
 
-/// `rounds` rounds of `base` and `cur`, in alternating order; each returns one figure.
+/// `rounds` rounds of `base` and `cur`, in alternating order; each returns one sample.
 fn interleave(
     rounds: usize,
-    mut base: impl FnMut() -> Result<f64, BoxError>,
-    mut cur: impl FnMut() -> Result<f64, BoxError>,
-) -> Result<(Vec<f64>, Vec<f64>), BoxError> {
-    let (mut b, mut c) = (Vec::with_capacity(rounds), Vec::with_capacity(rounds));
+    mut base: impl FnMut() -> Result<Sample, BoxError>,
+    mut cur: impl FnMut() -> Result<Sample, BoxError>,
+) -> Result<Vec<(Sample, Sample)>, BoxError> {
+    let mut pairs = Vec::with_capacity(rounds);
     for round in 0..rounds {
         if round % 2 == 0 {
-            b.push(base()?);
-            c.push(cur()?);
+            let b = base()?;
+            pairs.push((b, cur()?));
         } else {
-            c.push(cur()?);
-            b.push(base()?);
+            let c = cur()?;
+            pairs.push((base()?, c));
         }
     }
-    Ok((b, c))
+    Ok(pairs)
 }
 
-fn ns_per_step(d: Duration, steps: u64) -> f64 {
-    d.as_nanos() as f64 / steps.max(1) as f64
+/// A doStep case's row from its samples: wall time per step over the clean rounds (all
+/// rounds, with a note, when fewer than [`MIN_CLEAN_ROUNDS`] are clean).
+fn step_row(
+    case: String,
+    steps: u64,
+    pairs: &[(Sample, Sample)],
+    notes: &mut Vec<String>,
+) -> Paired {
+    let clean: Vec<&(Sample, Sample)> = pairs.iter().filter(|(b, c)| b.clean && c.clean).collect();
+    let (used, clock): (Vec<&(Sample, Sample)>, _) = if clean.len() >= MIN_CLEAN_ROUNDS {
+        (clean, "wall, clean rounds")
+    } else {
+        notes.push(format!(
+            "{case}: only {} of {} rounds ran without a preemption; all rounds used",
+            clean.len(),
+            pairs.len()
+        ));
+        (pairs.iter().collect(), "wall, all rounds")
+    };
+    let per_step = |s: &Sample| s.wall * 1e9 / steps as f64;
+    Paired {
+        case,
+        clock,
+        rounds: pairs.len(),
+        steps_per_round: steps,
+        base: used.iter().map(|(b, _)| per_step(b)).collect(),
+        cur: used.iter().map(|(_, c)| per_step(c)).collect(),
+    }
 }
 
 /// Imports `<dir>/<model>.fmu`, or says why not.
@@ -104,7 +205,9 @@ pub fn run(opts: &Options, cur_dir: &Path, base_dir: &Path) -> Result<(), BoxErr
         import(cur_dir, "HybridVehicle"),
     ) {
         (Ok(base), Ok(cur)) => {
-            println!("  HybridVehicle: doStep cases, {} rounds ...", opts.batches);
+            println!(
+                "  HybridVehicle: doStep cases, rounds of {CHUNK_STEPS} steps per side ..."
+            );
             if let Err(e) = hybrid_cases(&base, &cur, opts, &mut cmp) {
                 cmp.skipped.push(format!("HybridVehicle doStep cases: {e}"));
             }
@@ -154,25 +257,18 @@ fn hybrid_cases(
     let vb = hybrid_vrs(base, "baseline")?;
     let vc = hybrid_vrs(cur, "current")?;
     let (period, starts) = hybrid_phase_steps();
-    let rounds = opts.batches as usize;
+    let rounds = |total: u64| total.div_ceil(CHUNK_STEPS) as usize;
 
-    // Scripted drive: at least one whole period over all rounds; both instances follow the
-    // same pattern, so each round compares the same stretch of it.
-    let per_round = opts.steps.max(period).div_ceil(opts.batches);
+    // Scripted drive: at least one whole period; both instances follow the same pattern, so
+    // each round compares the same stretch of it.
     let mut sb = vb.start(base, "baseline-hybrid-drive")?;
     let mut sc = vc.start(cur, "current-hybrid-drive")?;
     hybrid_run_pattern(&vb, period, &starts, &mut sb, opts.warmup_steps)?;
     hybrid_run_pattern(&vc, period, &starts, &mut sc, opts.warmup_steps)?;
-    let (b, c) = interleave(
-        rounds,
-        || {
-            let d = hybrid_run_pattern(&vb, period, &starts, &mut sb, per_round)?;
-            Ok(ns_per_step(d, per_round))
-        },
-        || {
-            let d = hybrid_run_pattern(&vc, period, &starts, &mut sc, per_round)?;
-            Ok(ns_per_step(d, per_round))
-        },
+    let pairs = interleave(
+        rounds(opts.steps.max(period)),
+        || sample(|| hybrid_run_pattern(&vb, period, &starts, &mut sb, CHUNK_STEPS)),
+        || sample(|| hybrid_run_pattern(&vc, period, &starts, &mut sc, CHUNK_STEPS)),
     )?;
     for (side, v, cs) in [("baseline", &vb, &mut sb), ("current", &vc, &mut sc)] {
         let speed = cs.get(v.vehicle_speed)?;
@@ -182,30 +278,31 @@ fn hybrid_cases(
             ));
         }
     }
-    cmp.rows.push(Paired {
-        case: format!("HybridVehicle doStep, scripted drive ({HYBRID_PERIOD:.0} s pattern)"),
-        steps_per_round: per_round,
-        base: b,
-        cur: c,
-    });
+    let row = step_row(
+        format!("HybridVehicle doStep, scripted drive ({HYBRID_PERIOD:.0} s pattern)"),
+        CHUNK_STEPS,
+        &pairs,
+        &mut cmp.notes,
+    );
+    cmp.rows.push(row);
 
     // Standstill on the brakes.
-    let per_round = opts.steps_per_batch();
     let mut sb = vb.start(base, "baseline-hybrid-rest")?;
     let mut sc = vc.start(cur, "current-hybrid-rest")?;
     sb.timed_steps(opts.warmup_steps)?;
     sc.timed_steps(opts.warmup_steps)?;
-    let (b, c) = interleave(
-        rounds,
-        || Ok(ns_per_step(sb.timed_steps(per_round)?, per_round)),
-        || Ok(ns_per_step(sc.timed_steps(per_round)?, per_round)),
+    let pairs = interleave(
+        rounds(opts.steps),
+        || sample(|| sb.timed_steps(CHUNK_STEPS)),
+        || sample(|| sc.timed_steps(CHUNK_STEPS)),
     )?;
-    cmp.rows.push(Paired {
-        case: "HybridVehicle doStep, standstill on the brakes".to_owned(),
-        steps_per_round: per_round,
-        base: b,
-        cur: c,
-    });
+    let row = step_row(
+        "HybridVehicle doStep, standstill on the brakes".to_owned(),
+        CHUNK_STEPS,
+        &pairs,
+        &mut cmp.notes,
+    );
+    cmp.rows.push(row);
 
     // Cruise in 4th: the pattern up to 25 s, then its cruise inputs held.
     let mut sb = vb.start(base, "baseline-hybrid-cruise")?;
@@ -213,10 +310,10 @@ fn hybrid_cases(
     let to_cruise = (25.0 / H).round() as u64;
     hybrid_run_pattern(&vb, period, &starts, &mut sb, to_cruise)?;
     hybrid_run_pattern(&vc, period, &starts, &mut sc, to_cruise)?;
-    let (b, c) = interleave(
-        rounds,
-        || Ok(ns_per_step(sb.timed_steps(per_round)?, per_round)),
-        || Ok(ns_per_step(sc.timed_steps(per_round)?, per_round)),
+    let pairs = interleave(
+        rounds(opts.steps),
+        || sample(|| sb.timed_steps(CHUNK_STEPS)),
+        || sample(|| sc.timed_steps(CHUNK_STEPS)),
     )?;
     for (side, v, cs) in [("baseline", &vb, &mut sb), ("current", &vc, &mut sc)] {
         let gear = v.get_int(cs, v.gear)?;
@@ -225,12 +322,13 @@ fn hybrid_cases(
                 .push(format!("{side} HybridVehicle cruise case ended in gear {gear}, not 4"));
         }
     }
-    cmp.rows.push(Paired {
-        case: "HybridVehicle doStep, cruise in 4th".to_owned(),
-        steps_per_round: per_round,
-        base: b,
-        cur: c,
-    });
+    let row = step_row(
+        "HybridVehicle doStep, cruise in 4th".to_owned(),
+        CHUNK_STEPS,
+        &pairs,
+        &mut cmp.notes,
+    );
+    cmp.rows.push(row);
     Ok(())
 }
 
@@ -343,31 +441,36 @@ fn closed_loop(
 
     let mut steps = 0u64;
     let mut summaries: [Option<String>; 2] = [None, None];
-    let mut timed = |s: &LoopSide, which: usize| -> Result<f64, BoxError> {
-        let out = once(s, &run_opts)?;
-        steps = out.steps;
-        if summaries[which].is_none() {
-            let end = |name: &str| out.vehicle_end.get(name).copied().unwrap_or(f64::NAN);
-            let litres = end("fuelMass") / out.facts.fuel_density * 1000.0;
-            summaries[which] = Some(format!(
-                "{:.2} l/100 km, SOC {:.3} → {:.3}, {:.2} s outside the band, {} shifts",
-                litres / (end("distance") / 1000.0) * 100.0,
-                out.vehicle_start.get("soc").copied().unwrap_or(f64::NAN),
-                end("soc"),
-                out.stats.time_outside_band,
-                out.stats.shifts,
-            ));
-        }
-        Ok(out.loop_wall.as_secs_f64())
+    let mut timed = |s: &LoopSide, which: usize| -> Result<Sample, BoxError> {
+        sample(|| {
+            let out = once(s, &run_opts)?;
+            steps = out.steps;
+            if summaries[which].is_none() {
+                let end = |name: &str| out.vehicle_end.get(name).copied().unwrap_or(f64::NAN);
+                let litres = end("fuelMass") / out.facts.fuel_density * 1000.0;
+                summaries[which] = Some(format!(
+                    "{:.2} l/100 km, SOC {:.3} → {:.3}, {:.2} s outside the band, {} shifts",
+                    litres / (end("distance") / 1000.0) * 100.0,
+                    out.vehicle_start.get("soc").copied().unwrap_or(f64::NAN),
+                    end("soc"),
+                    out.stats.time_outside_band,
+                    out.stats.shifts,
+                ));
+            }
+            // The loop only: setup (instantiate, initialize) is not part of the real-time
+            // figure. The on-CPU time of the sample includes it (a few ms of seconds).
+            Ok(out.loop_wall)
+        })
     };
-    let (mut b, mut c) = (Vec::new(), Vec::new());
+    // The rounds of [`interleave`], written out: both sides share `timed`.
+    let mut pairs = Vec::with_capacity(opts.scenario_runs);
     for round in 0..opts.scenario_runs {
         if round % 2 == 0 {
-            b.push(timed(&base, 0)?);
-            c.push(timed(&cur, 1)?);
+            let b = timed(&base, 0)?;
+            pairs.push((b, timed(&cur, 1)?));
         } else {
-            c.push(timed(&cur, 1)?);
-            b.push(timed(&base, 0)?);
+            let c = timed(&cur, 1)?;
+            pairs.push((timed(&base, 0)?, c));
         }
     }
     for (side, s) in ["baseline", "current"].iter().zip(&summaries) {
@@ -376,23 +479,39 @@ fn closed_loop(
                 .push(format!("closed-loop WLTC, {side} (first round): {s}"));
         }
     }
-    let per_step = |walls: &[f64]| walls.iter().map(|w| w * 1e9 / steps as f64).collect();
-    let row = Paired {
-        case: format!(
-            "closed loop (controller + vehicle), WLTC, per {} ms step",
-            step * 1e3
-        ),
+    let case = format!("closed loop (controller + vehicle), WLTC, per {} ms step", step * 1e3);
+    let per_step = |t: f64| t * 1e9 / steps as f64;
+    let wall = Paired {
+        case: case.clone(),
+        clock: "wall",
+        rounds: pairs.len(),
         steps_per_round: steps,
-        base: per_step(&b),
-        cur: per_step(&c),
+        base: pairs.iter().map(|(b, _)| per_step(b.wall)).collect(),
+        cur: pairs.iter().map(|(_, c)| per_step(c.wall)).collect(),
     };
+    let rtf = |per_step_ns: &[f64]| run_opts.duration / (median(per_step_ns) * 1e-9 * steps as f64);
+    let cpu: Option<Paired> = pairs
+        .iter()
+        .map(|(b, c)| Some((per_step(b.cpu?), per_step(c.cpu?))))
+        .collect::<Option<Vec<_>>>()
+        .map(|v| Paired {
+            case,
+            clock: "on-CPU",
+            rounds: pairs.len(),
+            steps_per_round: steps,
+            base: v.iter().map(|p| p.0).collect(),
+            cur: v.iter().map(|p| p.1).collect(),
+        });
     cmp.closed_loop = Some(LoopResult {
         sim_time: run_opts.duration,
-        base_rtf: run_opts.duration / median(&b),
-        cur_rtf: run_opts.duration / median(&c),
-        ratio: row.ratio(),
+        base_rtf: rtf(&wall.base),
+        cur_rtf: rtf(&wall.cur),
+        cpu_rtf: cpu.as_ref().map(|c| (rtf(&c.base), rtf(&c.cur))),
+        ratio: cpu.as_ref().unwrap_or(&wall).ratio(),
+        ratio_clock: cpu.as_ref().unwrap_or(&wall).clock,
     });
-    cmp.rows.push(row);
+    cmp.rows.push(wall);
+    cmp.rows.extend(cpu);
     Ok(())
 }
 
@@ -402,8 +521,9 @@ fn closed_loop(
 
 fn print_comparison(cmp: &Comparison, opts: &Options) {
     println!(
-        "\nBaseline vs current, interleaved in this run (ns per step: median over rounds; \
-         C/B: median of the per-round ratios, (min–max) over rounds):\n"
+        "\nBaseline (B) vs current (C), interleaved in this run. ns per step: median over the \
+         rounds used; C/B: median of the per-round ratios, (min–max) and [25th–75th percentile] \
+         over those rounds:\n"
     );
     let case_w = cmp
         .rows
@@ -413,35 +533,53 @@ fn print_comparison(cmp: &Comparison, opts: &Options) {
         .unwrap_or(4)
         .max(4);
     println!(
-        "  {:<case_w$} {:>6} {:>9} {:>11} {:>11} {:>7}  (min–max)",
-        "case", "rounds", "steps/rd", "baseline", "current", "C/B"
+        "  {:<case_w$} {:<18} {:>9} {:>9} {:>10} {:>10} {:>7}  (min–max)      [p25–p75]",
+        "case", "time", "rounds", "steps/rd", "B ns/step", "C ns/step", "C/B"
     );
-    println!("  {}", "-".repeat(case_w + 6 + 9 + 11 + 11 + 7 + 17));
+    println!("  {}", "-".repeat(case_w + 18 + 9 + 9 + 10 + 10 + 7 + 36));
     for r in &cmp.rows {
         let (lo, hi) = r.spread();
+        let (q1, q3) = r.quartiles();
+        let rounds = if r.base.len() == r.rounds {
+            r.rounds.to_string()
+        } else {
+            format!("{}/{}", r.base.len(), r.rounds)
+        };
         println!(
-            "  {:<case_w$} {:>6} {:>9} {:>11.1} {:>11.1} {:>7.3}  ({lo:.3}–{hi:.3})",
+            "  {:<case_w$} {:<18} {:>9} {:>9} {:>10.1} {:>10.1} {:>7.3}  ({lo:.3}–{hi:.3}) \
+             [{q1:.3}–{q3:.3}]",
             r.case,
-            r.base.len(),
+            r.clock,
+            rounds,
             r.steps_per_round,
             median(&r.base),
             median(&r.cur),
             r.ratio(),
         );
     }
+    println!(
+        "  (rounds a/b: a of the b rounds ran without a preemption on either side; only those \
+         are used)"
+    );
 
     if let Some(l) = &cmp.closed_loop {
         println!(
-            "\nClosed-loop WLTC ({:.0} s simulated), × real time (median over rounds): \
-             baseline {:.0}×, current {:.0}×",
+            "\nClosed-loop WLTC ({:.0} s simulated), × real time, median over rounds: \
+             wall clock B {:.0}×, C {:.0}×",
             l.sim_time, l.base_rtf, l.cur_rtf
         );
+        if let Some((b, c)) = l.cpu_rtf {
+            println!(
+                "  from on-CPU time (what a quiet machine would show, roughly): B {b:.0}×, C {c:.0}×"
+            );
+        }
         if let Some(x) = opts.baseline_speed {
             println!(
-                "  scaled (an estimate): the baseline at {x:.0}× on a quiet machine (as stated with \
-                 --baseline-speed) → current ≈ {:.0}× ({x:.0} / {:.3})",
+                "  scaled, an estimate: B at {x:.0}× on a quiet machine (--baseline-speed) → \
+                 C ≈ {:.0}× ({x:.0} / {:.3}, the {} C/B ratio)",
                 x / l.ratio,
-                l.ratio
+                l.ratio,
+                l.ratio_clock
             );
         }
     }
@@ -461,39 +599,36 @@ fn print_comparison(cmp: &Comparison, opts: &Options) {
 
     // Issue 12's budget, judged on the current build's figures of this run.
     println!();
+    let verdict = |met: bool| if met { "MET" } else { "NOT MET" };
     if let Some(r) = cmp.rows.iter().find(|r| r.case.contains("scripted drive")) {
         let med = median(&r.cur);
         println!(
             "Budget: HybridVehicle step ≤ {BUDGET_HYBRID_NS:.0} ns (scripted drive, h = 1 ms): \
-             current median {med:.1} ns in this run → {}",
-            if med <= BUDGET_HYBRID_NS {
-                "MET"
-            } else {
-                "NOT MET"
-            }
+             C median {med:.1} ns in this run ({}) → {}",
+            r.clock,
+            verdict(med <= BUDGET_HYBRID_NS)
         );
     }
     if let Some(l) = &cmp.closed_loop {
-        let verdict = |x: f64| {
-            if x >= TARGET_CLOSED_LOOP_RTF {
-                "MET"
-            } else {
-                "NOT MET"
-            }
-        };
-        print!(
-            "Budget: closed-loop WLTC ≥ {TARGET_CLOSED_LOOP_RTF:.0}× real time: current {:.0}× \
-             in this run → {}",
+        let mut line = format!(
+            "Budget: closed-loop WLTC ≥ {TARGET_CLOSED_LOOP_RTF:.0}× real time: C {:.0}× wall \
+             clock in this run → {}",
             l.cur_rtf,
-            verdict(l.cur_rtf)
+            verdict(l.cur_rtf >= TARGET_CLOSED_LOOP_RTF)
         );
-        match opts.baseline_speed {
-            Some(x) => println!(
+        if let Some((_, c)) = l.cpu_rtf {
+            line += &format!(
+                "; {c:.0}× from on-CPU time → {}",
+                verdict(c >= TARGET_CLOSED_LOOP_RTF)
+            );
+        }
+        if let Some(x) = opts.baseline_speed {
+            line += &format!(
                 "; scaled estimate {:.0}× → {}",
                 x / l.ratio,
-                verdict(x / l.ratio)
-            ),
-            None => println!(),
+                verdict(x / l.ratio >= TARGET_CLOSED_LOOP_RTF)
+            );
         }
+        println!("{line}");
     }
 }
