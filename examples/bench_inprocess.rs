@@ -1107,8 +1107,7 @@ fn bench_hybrid(import: &Fmi2Import, opts: &Options, report: &mut Report) -> Res
     let v = HybridVrs::new(import)?;
     let (period, starts) = hybrid_phase_steps();
 
-    let run_pattern =
-        |cs: &mut Cs, n: u64| hybrid_run_pattern(&v, period, &starts, cs, n);
+    let run_pattern = |cs: &mut Cs, n: u64| hybrid_run_pattern(&v, period, &starts, cs, n);
 
     // --- The drive pattern (headline of this model) -----------------------------------------
     // At least one whole period is timed, so that every phase is in the mean.

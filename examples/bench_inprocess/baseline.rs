@@ -85,7 +85,11 @@ struct Paired {
 impl Paired {
     /// current / baseline of each round.
     fn ratios(&self) -> Vec<f64> {
-        self.cur.iter().zip(&self.base).map(|(c, b)| c / b).collect()
+        self.cur
+            .iter()
+            .zip(&self.base)
+            .map(|(c, b)| c / b)
+            .collect()
     }
 
     fn ratio(&self) -> f64 {
@@ -120,8 +124,10 @@ struct LoopResult {
     cur_rtf: f64,
     /// From on-CPU time: what a quiet machine would show, roughly.
     cpu_rtf: Option<(f64, f64)>,
-    /// current/baseline used for the scaled figure (on-CPU if available, else wall).
+    /// current/baseline used for the scaled figure (on-CPU if available, else wall), and its
+    /// min–max over the rounds.
     ratio: f64,
+    spread: (f64, f64),
     ratio_clock: &'static str,
 }
 
@@ -205,9 +211,7 @@ pub fn run(opts: &Options, cur_dir: &Path, base_dir: &Path) -> Result<(), BoxErr
         import(cur_dir, "HybridVehicle"),
     ) {
         (Ok(base), Ok(cur)) => {
-            println!(
-                "  HybridVehicle: doStep cases, rounds of {CHUNK_STEPS} steps per side ..."
-            );
+            println!("  HybridVehicle: doStep cases, rounds of {CHUNK_STEPS} steps per side ...");
             if let Err(e) = hybrid_cases(&base, &cur, opts, &mut cmp) {
                 cmp.skipped.push(format!("HybridVehicle doStep cases: {e}"));
             }
@@ -318,8 +322,9 @@ fn hybrid_cases(
     for (side, v, cs) in [("baseline", &vb, &mut sb), ("current", &vc, &mut sc)] {
         let gear = v.get_int(cs, v.gear)?;
         if gear != 4 {
-            cmp.notes
-                .push(format!("{side} HybridVehicle cruise case ended in gear {gear}, not 4"));
+            cmp.notes.push(format!(
+                "{side} HybridVehicle cruise case ended in gear {gear}, not 4"
+            ));
         }
     }
     let row = step_row(
@@ -479,7 +484,10 @@ fn closed_loop(
                 .push(format!("closed-loop WLTC, {side} (first round): {s}"));
         }
     }
-    let case = format!("closed loop (controller + vehicle), WLTC, per {} ms step", step * 1e3);
+    let case = format!(
+        "closed loop (controller + vehicle), WLTC, per {} ms step",
+        step * 1e3
+    );
     let per_step = |t: f64| t * 1e9 / steps as f64;
     let wall = Paired {
         case: case.clone(),
@@ -508,6 +516,7 @@ fn closed_loop(
         cur_rtf: rtf(&wall.cur),
         cpu_rtf: cpu.as_ref().map(|c| (rtf(&c.base), rtf(&c.cur))),
         ratio: cpu.as_ref().unwrap_or(&wall).ratio(),
+        spread: cpu.as_ref().unwrap_or(&wall).spread(),
         ratio_clock: cpu.as_ref().unwrap_or(&wall).clock,
     });
     cmp.rows.push(wall);
@@ -576,10 +585,13 @@ fn print_comparison(cmp: &Comparison, opts: &Options) {
         if let Some(x) = opts.baseline_speed {
             println!(
                 "  scaled, an estimate: B at {x:.0}× on a quiet machine (--baseline-speed) → \
-                 C ≈ {:.0}× ({x:.0} / {:.3}, the {} C/B ratio)",
+                 C ≈ {:.0}× ({x:.0} / {:.3}, the {} C/B ratio; {:.0}–{:.0}× over the rounds' \
+                 ratios)",
                 x / l.ratio,
                 l.ratio,
-                l.ratio_clock
+                l.ratio_clock,
+                x / l.spread.1,
+                x / l.spread.0,
             );
         }
     }
@@ -624,11 +636,79 @@ fn print_comparison(cmp: &Comparison, opts: &Options) {
         }
         if let Some(x) = opts.baseline_speed {
             line += &format!(
-                "; scaled estimate {:.0}× → {}",
+                "; scaled estimate {:.0}× (rounds {:.0}–{:.0}×) → {}",
                 x / l.ratio,
+                x / l.spread.1,
+                x / l.spread.0,
                 verdict(x / l.ratio >= TARGET_CLOSED_LOOP_RTF)
             );
         }
         println!("{line}");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paired(base: &[f64], cur: &[f64]) -> Paired {
+        Paired {
+            case: "t".to_owned(),
+            clock: "wall",
+            rounds: base.len(),
+            steps_per_round: 1,
+            base: base.to_vec(),
+            cur: cur.to_vec(),
+        }
+    }
+
+    #[test]
+    fn ratio_is_paired_per_round() {
+        // The machine slows down 3× between rounds; each round's ratio is still 1.1.
+        let p = paired(&[100.0, 300.0, 200.0], &[110.0, 330.0, 220.0]);
+        assert!((p.ratio() - 1.1).abs() < 1e-12);
+        let (lo, hi) = p.spread();
+        assert!((lo - 1.1).abs() < 1e-12 && (hi - 1.1).abs() < 1e-12);
+        let p = paired(&[1.0; 5], &[0.8, 0.9, 1.0, 1.1, 1.5]);
+        assert_eq!(p.ratio(), 1.0);
+        assert_eq!(p.spread(), (0.8, 1.5));
+        assert_eq!(p.quartiles(), (0.9, 1.1));
+    }
+
+    #[test]
+    fn interleave_alternates_the_order() {
+        let log = std::cell::RefCell::new(String::new());
+        let s = Sample {
+            wall: 1.0,
+            cpu: None,
+            clean: true,
+        };
+        let pairs = interleave(
+            4,
+            || {
+                log.borrow_mut().push('B');
+                Ok(s)
+            },
+            || {
+                log.borrow_mut().push('C');
+                Ok(s)
+            },
+        )
+        .unwrap();
+        assert_eq!(pairs.len(), 4);
+        assert_eq!(log.into_inner(), "BCCBBCCB");
+    }
+
+    #[test]
+    fn options_parse() {
+        let args = |a: &[&str]| Options::parse(a.iter().map(|s| (*s).to_owned()));
+        let o = args(&["--quick", "--baseline", "/tmp/x", "--baseline-speed", "893"]).unwrap();
+        assert_eq!(o.baseline.as_deref(), Some(Path::new("/tmp/x")));
+        assert_eq!(o.baseline_speed, Some(893.0));
+        assert_eq!(o.scenario_runs, 3);
+        assert!(args(&["--baseline-speed", "893"]).is_err());
+        assert!(args(&["--baseline", "/tmp/x", "--baseline-speed", "-1"]).is_err());
+        assert!(args(&["--baseline"]).is_err());
+        assert!(args(&[]).unwrap().baseline.is_none());
     }
 }

@@ -53,8 +53,21 @@ commands:
   fuzz [--seconds N] [TARGET...]
                   the cargo-fuzz targets (state_then_step, call_sequence), N s each
                   (default 60); installs nightly and cargo-fuzz when missing
-  bench [WHICH]   dist, then the benchmarks: examples/bench_inprocess.rs (release)
+  bench [WHICH] [--host|--no-dist] [--quick] [BASELINE]
+                  dist, then the benchmarks: examples/bench_inprocess.rs (release)
                   and tests/python/bench_fmpy.py; WHICH = inprocess | fmpy runs one only
+                  --host  linux64-only dist; --no-dist  the FMUs in target/fmu as they are
+                  --quick  the in-process benchmark's short run
+                  BASELINE (in-process only): before and after in one run, interleaved:
+                  --baseline DIR  compare with the FMUs in DIR (HybridVehicle steps and the
+                          closed-loop WLTC: current/baseline ratio and its spread per case)
+                  --baseline-rev REV  the same with FMUs built from git revision REV: a
+                          worktree in target/bench-baseline/<commit>, `cargo xtask dist --host`
+                          there (Cargo target dir target/bench-baseline/target), reused later
+                  --baseline-speed X  the baseline's × real time on a quiet machine: also the
+                          current figure scaled by the measured ratio (an estimate)
+                  --baseline-drop-missing  run the baseline closed loop without the parameters
+                          it lacks (listed) instead of skipping that case
   shiftmap [--host] [OPTIONS]
                   dist, then the shift map (tools/shiftcal): every shift type, gear pair, load
                   and speed on the HybridVehicle; out/shiftmap/shiftmap.csv, heat-map PNGs and
@@ -84,9 +97,14 @@ fn main() -> ExitCode {
         ("dist", ["--host"]) => dist::dist_for(dist::Scope::Host).map(|_| ()),
         ("test", []) => test::test(false),
         ("test", ["--quick"]) => test::test(true),
-        ("bench", []) => bench::bench(bench::Which::Both),
-        ("bench", ["inprocess"]) => bench::bench(bench::Which::InProcess),
-        ("bench", ["fmpy"]) => bench::bench(bench::Which::Fmpy),
+        ("bench", args) => match bench::parse(args) {
+            Ok(opts) => bench::bench(&opts),
+            Err(message) => {
+                eprintln!("error: {message}\n");
+                eprint!("{USAGE}");
+                return ExitCode::from(2);
+            }
+        },
         ("venv", []) => venv::ensure().map(|_| ()),
         ("memcheck", []) => memcheck::memcheck(),
         ("fuzz", args) => match fuzz::parse(args) {
@@ -107,7 +125,7 @@ fn main() -> ExitCode {
                 return ExitCode::from(2);
             }
         },
-        ("dist" | "test" | "bench" | "venv" | "memcheck", extra) => {
+        ("dist" | "test" | "venv" | "memcheck", extra) => {
             eprintln!(
                 "error: unexpected argument(s) for `{command}`: {}\n",
                 extra.join(" ")
