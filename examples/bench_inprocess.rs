@@ -80,6 +80,8 @@ usage: bench_inprocess [--quick] [--baseline DIR [--baseline-speed X] [--baselin
                            (an estimate)
   --baseline-drop-missing  run the baseline closed loop without the parameters of the parameter
                            file it does not have (listed), instead of skipping the case
+  --rounds N               closed-loop rounds per side with --baseline (default 5, --quick 3;
+                           give it after --quick), scenario runs otherwise
 ";
 
 impl Options {
@@ -122,6 +124,14 @@ impl Options {
                     opts.baseline_speed = Some(x);
                 }
                 "--baseline-drop-missing" => opts.baseline_drop_missing = true,
+                "--rounds" => {
+                    let text = value("--rounds")?;
+                    opts.scenario_runs = text
+                        .parse()
+                        .ok()
+                        .filter(|n| *n > 0)
+                        .ok_or_else(|| format!("--rounds: {text:?} is not a positive count"))?;
+                }
                 "-h" | "--help" => {
                     print!("{USAGE}");
                     std::process::exit(0);

@@ -710,5 +710,10 @@ mod tests {
         assert!(args(&["--baseline", "/tmp/x", "--baseline-speed", "-1"]).is_err());
         assert!(args(&["--baseline"]).is_err());
         assert!(args(&[]).unwrap().baseline.is_none());
+        assert_eq!(
+            args(&["--quick", "--rounds", "9"]).unwrap().scenario_runs,
+            9
+        );
+        assert!(args(&["--rounds", "0"]).is_err());
     }
 }

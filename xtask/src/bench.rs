@@ -48,6 +48,8 @@ pub struct Options {
     pub baseline: Option<Baseline>,
     pub baseline_speed: Option<String>,
     pub baseline_drop_missing: bool,
+    /// `--rounds N`: the in-process benchmark's closed-loop rounds (scenario runs).
+    pub rounds: Option<String>,
 }
 
 const INPROCESS: &str = "examples/bench_inprocess.rs";
@@ -59,7 +61,7 @@ const FMPY_FMI3: &str = "tests/python/bench_fmi3.py";
 const BASELINE_ROOT: &str = "target/bench-baseline";
 
 /// Parses `[inprocess|fmpy] [--host|--no-dist] [--quick] [--baseline DIR | --baseline-rev REV]
-/// [--baseline-speed X] [--baseline-drop-missing]`.
+/// [--baseline-speed X] [--baseline-drop-missing] [--rounds N]`.
 pub fn parse(args: &[&str]) -> std::result::Result<Options, String> {
     let mut opts = Options {
         which: Which::Both,
@@ -68,6 +70,7 @@ pub fn parse(args: &[&str]) -> std::result::Result<Options, String> {
         baseline: None,
         baseline_speed: None,
         baseline_drop_missing: false,
+        rounds: None,
     };
     let mut it = args.iter();
     while let Some(&arg) = it.next() {
@@ -95,6 +98,7 @@ pub fn parse(args: &[&str]) -> std::result::Result<Options, String> {
             "--baseline-rev" => opts.baseline = Some(Baseline::Rev(value()?)),
             "--baseline-speed" => opts.baseline_speed = Some(value()?),
             "--baseline-drop-missing" => opts.baseline_drop_missing = true,
+            "--rounds" => opts.rounds = Some(value()?),
             other => return Err(format!("unexpected argument `{other}` for `bench`")),
         }
     }
@@ -181,6 +185,9 @@ pub fn bench(opts: &Options) -> Result<()> {
         ]);
         if opts.quick {
             cmd.arg("--quick");
+        }
+        if let Some(n) = &opts.rounds {
+            cmd.args(["--rounds", n]);
         }
         if let Some(dir) = &baseline_dir {
             cmd.arg("--baseline").arg(dir);
@@ -321,10 +328,13 @@ mod tests {
             "/tmp/old",
             "--baseline-speed",
             "893",
+            "--rounds",
+            "7",
         ])
         .unwrap();
         assert_eq!(o.baseline, Some(Baseline::Dir("/tmp/old".into())));
         assert_eq!(o.baseline_speed.as_deref(), Some("893"));
+        assert_eq!(o.rounds.as_deref(), Some("7"));
         assert_eq!((o.dist, o.quick), (Dist::Skip, true));
         // A baseline implies the in-process benchmark only.
         let o = parse(&["--baseline-rev", "HEAD~3", "--host"]).unwrap();

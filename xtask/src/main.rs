@@ -53,11 +53,12 @@ commands:
   fuzz [--seconds N] [TARGET...]
                   the cargo-fuzz targets (state_then_step, call_sequence), N s each
                   (default 60); installs nightly and cargo-fuzz when missing
-  bench [WHICH] [--host|--no-dist] [--quick] [BASELINE]
+  bench [WHICH] [--host|--no-dist] [--quick] [--rounds N] [BASELINE]
                   dist, then the benchmarks: examples/bench_inprocess.rs (release)
                   and tests/python/bench_fmpy.py; WHICH = inprocess | fmpy runs one only
                   --host  linux64-only dist; --no-dist  the FMUs in target/fmu as they are
-                  --quick  the in-process benchmark's short run
+                  --quick  the in-process benchmark's short run; --rounds N  its closed-loop
+                          rounds (default 5, --quick 3)
                   BASELINE (in-process only): before and after in one run, interleaved:
                   --baseline DIR  compare with the FMUs in DIR (HybridVehicle steps and the
                           closed-loop WLTC: current/baseline ratio and its spread per case)
