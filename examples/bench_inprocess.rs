@@ -80,8 +80,8 @@ usage: bench_inprocess [--quick] [--baseline DIR [--baseline-speed X] [--baselin
                            (an estimate)
   --baseline-drop-missing  run the baseline closed loop without the parameters of the parameter
                            file it does not have (listed), instead of skipping the case
-  --rounds N               closed-loop rounds per side with --baseline (default 5, --quick 3;
-                           give it after --quick), scenario runs otherwise
+  --rounds N               closed-loop rounds per side with --baseline (default 5, --quick 3),
+                           scenario runs otherwise
 ";
 
 impl Options {
@@ -99,6 +99,7 @@ impl Options {
             baseline_speed: None,
             baseline_drop_missing: false,
         };
+        let mut rounds = None;
         let mut args = args.into_iter();
         while let Some(arg) = args.next() {
             let mut value = |name: &str| {
@@ -126,10 +127,11 @@ impl Options {
                 "--baseline-drop-missing" => opts.baseline_drop_missing = true,
                 "--rounds" => {
                     let text = value("--rounds")?;
-                    opts.scenario_runs = text
+                    rounds = text
                         .parse()
                         .ok()
                         .filter(|n| *n > 0)
+                        .map(Some)
                         .ok_or_else(|| format!("--rounds: {text:?} is not a positive count"))?;
                 }
                 "-h" | "--help" => {
@@ -138,6 +140,10 @@ impl Options {
                 }
                 other => return Err(format!("unknown argument {other:?} (try --help)").into()),
             }
+        }
+        // After the loop: `--rounds` wins over `--quick` in either order.
+        if let Some(n) = rounds {
+            opts.scenario_runs = n;
         }
         if opts.baseline.is_none() && (opts.baseline_speed.is_some() || opts.baseline_drop_missing)
         {

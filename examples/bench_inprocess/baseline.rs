@@ -714,6 +714,10 @@ mod tests {
             args(&["--quick", "--rounds", "9"]).unwrap().scenario_runs,
             9
         );
+        assert_eq!(
+            args(&["--rounds", "9", "--quick"]).unwrap().scenario_runs,
+            9
+        );
         assert!(args(&["--rounds", "0"]).is_err());
     }
 }
