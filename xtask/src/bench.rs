@@ -4,10 +4,10 @@
 //! With `--baseline DIR` or `--baseline-rev REV` the in-process benchmark compares a baseline
 //! set of FMUs with the current one, interleaved in one run (`bench_inprocess --baseline`).
 //! `--baseline-rev` builds the baseline: `git worktree add` of REV into
-//! target/bench-baseline/<commit>, `cargo xtask dist --host` there, and its target/fmu. The
-//! baseline builds share one Cargo target directory, target/bench-baseline/target (the
-//! dependencies are built once for all baselines, and the main target's release artefacts are
-//! left alone).
+//! target/bench-baseline/<commit> (with a copy of our .venv), `cargo xtask dist --host` there,
+//! and its target/fmu. The baseline builds share one Cargo target directory,
+//! target/bench-baseline/target (the dependencies are built once for all baselines, and the
+//! main target's release artefacts are left alone).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -287,6 +287,12 @@ fn build_baseline(rev: &str) -> Result<PathBuf> {
                 .arg(&tree)
                 .arg(&commit),
         )?;
+    }
+    // dist sets up the worktree's Python venv when it has none; a copy of ours is ready (a
+    // venv works from a copy) and saves installing it from the package index.
+    let venv = root.join(".venv");
+    if venv.is_dir() && !tree.join(".venv").exists() {
+        util::run(Command::new("cp").arg("-a").arg(&venv).arg(&tree))?;
     }
     // The worktree's own xtask writes its target/fmu; only the Cargo target directory is
     // shared between baselines (the same cargo as ours builds it).
