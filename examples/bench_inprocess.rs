@@ -69,7 +69,7 @@ struct Options {
 }
 
 const USAGE: &str = "\
-usage: bench_inprocess [--quick] [--baseline DIR [--baseline-speed X] [--baseline-drop-missing]]
+usage: bench_inprocess [--quick] [--rounds N] [--baseline DIR [--baseline-speed X] [--baseline-drop-missing]]
 
   --quick                  fewer steps and runs (20k steps per case, 3 runs/rounds)
   --baseline DIR           run the HybridVehicle cases and the closed-loop WLTC on the FMUs in
