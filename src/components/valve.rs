@@ -18,6 +18,34 @@ pub struct Valve {
     /// Applied (valve output) pressure [Pa].
     pub pressure: f64,
     decay: Decay,
+    #[serde(skip)]
+    target: Target,
+}
+
+/// The characteristic's pressure for the last current, remembered: a current is mostly held
+/// for many steps (an engaged or a released element), and the table lookup would be repeated
+/// at every one. The characteristic is a fixed parameter, so the current alone is the key.
+/// Only a cache: not saved with the state, and never part of a comparison.
+#[derive(Debug, Clone, Copy, Default)]
+struct Target(Option<(u64, f64)>);
+
+impl PartialEq for Target {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl Target {
+    fn pressure(&mut self, params: &ValveParams, current: f64) -> f64 {
+        match self.0 {
+            Some((bits, p)) if bits == current.to_bits() => p,
+            _ => {
+                let p = params.characteristic.eval(current);
+                self.0 = Some((current.to_bits(), p));
+                p
+            }
+        }
+    }
 }
 
 /// exp(−h/τ) remembered for the last (h, τ): the steps of a run mostly have one length, and
@@ -49,12 +77,13 @@ impl Valve {
         Valve {
             pressure: params.characteristic.eval(current),
             decay: Decay::default(),
+            target: Target::default(),
         }
     }
 
     /// Advances by `h` with the current held: the exact solution of the first-order lag.
     pub fn step(&mut self, params: &ValveParams, current: f64, h: f64) {
-        let target = params.characteristic.eval(current);
+        let target = self.target.pressure(params, current);
         if params.time_constant <= 0.0 {
             self.pressure = target;
         } else {
@@ -77,6 +106,7 @@ mod tests {
         let mut v = Valve {
             pressure: 0.0,
             decay: Decay::default(),
+            target: Target::default(),
         };
         for _ in 0..10 {
             v.step(&p, 1.0, 0.001);

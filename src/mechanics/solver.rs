@@ -106,10 +106,15 @@ pub struct StepResult {
 /// results do not depend on whether an operator came from the cache.
 #[derive(Debug, Default)]
 pub struct Workspace {
-    /// Operators by (mask of locked elements, step length bits), and the last one used.
+    /// Operators by (mask of locked elements, step length bits), and the last two used (most
+    /// recent first).
     index: HashMap<(u64, u64), usize, BuildHasherDefault<KeyHasher>>,
     cache: Vec<Operators>,
-    last: Option<((u64, u64), usize)>,
+    last: [Option<((u64, u64), usize)>; 2],
+    /// The modes and step length (bits) of the last call and the index they gave.
+    repeat: Option<usize>,
+    repeat_h: u64,
+    repeat_mode: Vec<FrictionMode>,
     /// Row of each locked element's reaction in `lambda` (usize::MAX when not locked).
     row_of: Vec<usize>,
     /// Element ends as slot indices, and per slot (see [`Slots`]): applied torques,
@@ -184,6 +189,23 @@ impl Workspace {
     }
 
     fn operators(&mut self, net: &Network, mode: &[FrictionMode], h: f64) -> &Operators {
+        // Most calls repeat the last modes and step length: compare them as they are, which
+        // costs less than building the key.
+        if let Some(i) = self.repeat {
+            if h.to_bits() == self.repeat_h && mode == &self.repeat_mode[..] {
+                return &self.cache[i];
+            }
+        }
+        let i = self.operators_index(net, mode, h);
+        self.repeat = Some(i);
+        self.repeat_h = h.to_bits();
+        self.repeat_mode.clear();
+        self.repeat_mode.extend_from_slice(mode);
+        &self.cache[i]
+    }
+
+    /// Index in the cache of the operators for `mode` and `h`, computed if missing.
+    fn operators_index(&mut self, net: &Network, mode: &[FrictionMode], h: f64) -> usize {
         let mut mask = 0u64;
         for (k, m) in mode.iter().enumerate() {
             mask |= u64::from(*m == FrictionMode::Locked) << k;
@@ -195,10 +217,15 @@ impl Workspace {
             h.to_bits()
         };
         let key = (mask, h_key);
-        if let Some((k, i)) = self.last {
-            if k == key {
-                return &self.cache[i];
+        // The two most recent keys first: a step and the model's queries between steps
+        // (Workspace::mobility) alternate between two mode sets around a lock-up or breakaway.
+        match self.last {
+            [Some((k, i)), _] if k == key => return i,
+            [first, Some((k, i))] if k == key => {
+                self.last = [Some((k, i)), first];
+                return i;
             }
+            _ => {}
         }
         let i = match self.index.get(&key) {
             Some(&i) => i,
@@ -206,6 +233,8 @@ impl Workspace {
                 if self.cache.len() >= MAX_CACHE {
                     self.cache.clear();
                     self.index.clear();
+                    self.last = [None, None];
+                    self.repeat = None;
                 }
                 let locked: Vec<bool> = mode.iter().map(|m| *m == FrictionMode::Locked).collect();
                 self.cache.push(operators::compute(net, &locked, h));
@@ -213,8 +242,8 @@ impl Workspace {
                 self.cache.len() - 1
             }
         };
-        self.last = Some((key, i));
-        &self.cache[i]
+        self.last = [Some((key, i)), self.last[0]];
+        i
     }
 }
 
@@ -230,13 +259,23 @@ fn speed(node: Node, omega: &[f64], driven: &[f64]) -> f64 {
 /// change of the speeds.
 fn refresh(net: &Network, state: &NetworkState, driven: &[f64], ws: &mut Workspace) {
     let n = net.body_count();
-    ws.x[..n].copy_from_slice(&state.omega);
-    ws.x[n] = 0.0;
-    ws.x[n + 1..].copy_from_slice(driven);
-    for (s, &(a, b)) in ws.slip.iter_mut().zip(&ws.slots.friction) {
-        *s = ws.x[a] - ws.x[b];
+    let (bodies, rest) = ws.x.split_at_mut(n);
+    // The speeds into their slots and their largest magnitude, in one pass.
+    let mut largest = 0.0f64;
+    for (x, &w) in bodies.iter_mut().zip(&state.omega) {
+        *x = w;
+        largest = larger_magnitude(largest, w);
     }
-    ws.eps_now = slip_epsilon(&state.omega);
+    rest[0] = 0.0;
+    if !driven.is_empty() {
+        rest[1..].copy_from_slice(driven);
+    }
+    let x = &ws.x;
+    for (s, &(a, b)) in ws.slip.iter_mut().zip(&ws.slots.friction) {
+        *s = x[a] - x[b];
+    }
+    // Numerical zero for slip speeds, relative to the speeds in the system.
+    ws.eps_now = 1e-10 * (1.0 + largest);
 }
 
 impl NetworkState {
@@ -274,23 +313,22 @@ impl NetworkState {
     }
 }
 
-/// Numerical zero for slip speeds, relative to the speeds in the system.
-fn slip_epsilon(omega: &[f64]) -> f64 {
-    1e-10 * (1.0 + max_abs(omega))
+/// Largest magnitude in `v` (0 when empty).
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, &x| larger_magnitude(m, x))
 }
 
-/// Largest magnitude in `v` (0 when empty). The values are finite (the FMI layer rejects NaN),
-/// so a plain comparison gives the same maximum as folding with f64::max, without its NaN
-/// handling in the inner loops of every step.
-fn max_abs(v: &[f64]) -> f64 {
-    let mut m = 0.0f64;
-    for x in v {
-        let a = x.abs();
-        if a > m {
-            m = a;
-        }
+/// max(m, |x|) for m ≥ 0. The values are finite (the FMI layer rejects NaN), so a plain
+/// comparison gives the same maximum as f64::max, without its NaN handling in the inner loops
+/// of every step.
+#[inline(always)]
+fn larger_magnitude(m: f64, x: f64) -> f64 {
+    let a = x.abs();
+    if a > m {
+        a
+    } else {
+        m
     }
-    m
 }
 
 /// Advances `state` by `h` seconds. `result` is overwritten.
@@ -310,6 +348,9 @@ pub fn step(
     start_pairs(inputs, ws);
 
     let mut remaining = h;
+    if remaining <= 0.0 {
+        result.clear_motion();
+    }
     // Each element can lock, and each loss pair stop, at most once per step in exact
     // arithmetic; the bound only guards against round-off loops.
     for _ in 0..(2 * (nf + np) + 2) {
@@ -397,6 +438,7 @@ pub fn evaluate(
     result: &mut StepResult,
 ) {
     result.reset(net);
+    result.clear_motion();
     ws.prepare(net);
     refresh(net, state, inputs.driven_speed, ws);
     start_pairs(inputs, ws);
@@ -441,9 +483,15 @@ fn stop_pairs(ws: &mut Workspace) {
 }
 
 impl StepResult {
-    /// Zeroes what a step accumulates (and what a step of zero length leaves unwritten); the
-    /// friction torques and the reactions, which every step and evaluation writes at its end,
-    /// are only sized.
+    /// The coupling torques and accelerations of an interval that did not advance.
+    fn clear_motion(&mut self) {
+        self.coupling_torque.fill(0.0);
+        self.acceleration.fill(0.0);
+    }
+
+    /// Zeroes what a step accumulates; what every step writes at its end (friction and
+    /// coupling torques, reactions, accelerations) is only sized here, and zeroed by a step
+    /// that does not advance (see [`StepResult::clear_motion`]).
     fn reset(&mut self, net: &Network) {
         let (n, nf, nc) = (net.body_count(), net.frictions.len(), net.couplings.len());
         for (v, len) in [
@@ -453,8 +501,6 @@ impl StepResult {
             (&mut self.external_work, n),
             (&mut self.driven_work, net.driven_count),
             (&mut self.pair_work, net.torque_pairs.len()),
-            (&mut self.coupling_torque, nc),
-            (&mut self.acceleration, n),
         ] {
             if v.len() == len {
                 v.fill(0.0);
@@ -466,6 +512,8 @@ impl StepResult {
         for (v, len) in [
             (&mut self.friction_torque, nf),
             (&mut self.constraint_reaction, net.constraints.len()),
+            (&mut self.coupling_torque, nc),
+            (&mut self.acceleration, n),
         ] {
             v.resize(len, 0.0);
         }
@@ -618,12 +666,17 @@ fn determine_modes(
         solve(net, state, inputs, h, ws, result);
         // 1. The locked element most over its static capacity breaks away.
         let mut worst: Option<(usize, f64, f64)> = None;
-        for k in 0..nf {
-            if state.mode[k] != FrictionMode::Locked {
+        for (k, ((mode, &row), &cap)) in state
+            .mode
+            .iter()
+            .zip(&ws.row_of)
+            .zip(inputs.static_capacity)
+            .enumerate()
+        {
+            if *mode != FrictionMode::Locked {
                 continue;
             }
-            let t = element_torque(state, inputs, ws, k);
-            let cap = inputs.static_capacity[k];
+            let t = locked_torque(ws, row);
             let excess = t.abs() - cap;
             if excess > 1e-9 * (1.0 + cap) {
                 let ratio = if cap > 0.0 {
@@ -643,13 +696,16 @@ fn determine_modes(
         }
         // 2. An element slipping at zero slip must accelerate in its slip direction (beyond
         //    round-off of the accelerations).
+        // (The round-off level of the accelerations only where an element slips at zero slip:
+        // usually none does.)
         let n = net.body_count();
-        let acc_eps = 1e-9 * (1.0 + max_abs(&ws.a[..n]));
+        let mut acc_eps = None;
         let mut changed = false;
         for k in 0..nf {
             if state.mode[k] != FrictionMode::Slipping || ws.slip[k].abs() > eps {
                 continue;
             }
+            let acc_eps = *acc_eps.get_or_insert_with(|| 1e-9 * (1.0 + max_abs(&ws.a[..n])));
             let (fa, fb) = ws.slots.friction[k];
             let dw = ws.a[fa] - ws.a[fb];
             let dir = state.direction[k];
