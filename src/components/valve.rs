@@ -114,4 +114,20 @@ mod tests {
         let exact = 1e6 * (1.0 - (-1.0f64).exp());
         assert!((v.pressure - exact).abs() < 1e-6 * 1e6);
     }
+
+    #[test]
+    fn remembered_target_follows_every_change_of_current() {
+        let p = ValveParams {
+            characteristic: Table1D::new(vec![0.0, 1.0, 2.0], vec![0.0, 1e6, 1.5e6], "t").unwrap(),
+            time_constant: 0.0,
+        };
+        let mut v = Valve::steady(&p, 0.0);
+        for current in [0.5, 0.5, 1.5, 1.5, 0.5, 2.0, -0.0, 0.0] {
+            v.step(&p, current, 0.001);
+            assert_eq!(v.pressure, p.characteristic.eval(current), "{current} A");
+        }
+        // The remembered value is not part of a comparison.
+        assert_eq!(v, Valve::steady(&p, 0.0));
+    }
+
 }
