@@ -8,6 +8,21 @@ effect at the next shift), demands the new gear and steps until the shift comple
 metrics are the FMU's own ``lastShift*`` outputs, computed from its 1 ms internal steps, so
 the communication step only sets how finely the rig samples the engaged ``gear``, from which
 it counts how many times the oncoming gear locked (:data:`SAMPLE_STEP`).
+
+**The engine honours the gearbox's torque reduction**, as an engine controller would (and as
+the HybridController and the Gearbox rig of ``tests/python/test_shift_control.py`` do): in a
+power-on shift, at each :data:`SAMPLE_STEP` communication point the rig asks the engine for the
+case's torque less the ``torqueReductionRequest`` the gearbox output at the previous point
+(never below :data:`ZERO_NET_TORQUE_REQUEST`). Without it the inertia phase of a power-on
+upshift passes the full engine torque plus the inertia torque to the wheels and can push the
+rear tyres past their grip. The engine's own torque lag (``ice.timeConstant``) acts on the
+reduced request. In coast shifts the engine is in fuel cut and nothing is reduced.
+
+**Zero load** is a distinct operating point for each shift type: power-on, the engine fires at
+zero net torque (a request of :data:`ZERO_NET_TORQUE_REQUEST`: a request of zero or less hands
+the engine to its idle speed control, which above idle cuts the fuel); coast, the engine is in
+fuel cut and the MG idle (the input sees the engine's drag). So the map's zero-load power-on and
+coast downshifts are no longer the same simulation.
 """
 
 from __future__ import annotations
@@ -37,6 +52,10 @@ SETTLE_TIME = 0.4
 SETUP_STEP = 0.05
 #: K0 closed with the reference controller's current (HybridController hcu.k0Current).
 K0_CURRENT = 1.0
+#: Smallest engine torque request of a power-on case (N m): positive, so the engine fuels and
+#: holds (practically) zero net torque instead of the idle control's fuel cut above idle
+#: (components/ice.rs); 1e-3 N m is 3e-6 of the full-load torque.
+ZERO_NET_TORQUE_REQUEST = 1e-3
 
 
 @dataclass
@@ -54,6 +73,8 @@ class Prepared:
     mg_torque: float = 0.0
     acceleration: float = 0.0
     output_speed: float = 0.0
+    #: Engine torque request of a power-on case before any reduction (None: coast, fuel cut).
+    ice_request: float | None = None
 
 
 class RigError(RuntimeError):
@@ -176,8 +197,10 @@ class HybridRig(FmuSession):
         if not self.get("iceRunning"):
             raise RigError(f"{case.key}: the engine did not fire within {FIRE_TIME} s")
         full = self.get("iceTorqueMax")
+        ice_request = None
         if case.kind.power_on:
-            self.set({"iceTorqueRequest": case.load * full})
+            ice_request = max(case.load * full, ZERO_NET_TORQUE_REQUEST)
+            self.set({"iceTorqueRequest": ice_request})
         else:
             z = float(self._value("inputPgs.ringTeeth")) / float(self._value("inputPgs.sunTeeth"))
             self.set({"iceTorqueRequest": -1.0, "mgTorqueRequest": -case.load * full / z})
@@ -190,7 +213,8 @@ class HybridRig(FmuSession):
                             vehicle_speed=self.get("vehicleSpeed"), full_load_torque=full,
                             ice_torque=self.get("iceTorque"), mg_torque=self.get("mgTorque"),
                             acceleration=self.get("vehicleAcceleration"),
-                            output_speed=self.get("gearboxOutputSpeed"))
+                            output_speed=self.get("gearboxOutputSpeed"),
+                            ice_request=ice_request)
         self.states[case.key] = prepared
         return prepared
 
@@ -211,10 +235,18 @@ class HybridRig(FmuSession):
                 raise KeyError(f"{n} is not a tunable parameter of {self.info.model_name}")
             values[n] = x
         self.set(values)
+        if p.ice_request is not None:  # the unreduced request, whatever a replay left
+            self.set({"iceTorqueRequest": p.ice_request})
         self.set({"gearDemand": case.to_gear})
         vr_gear, vr_count = self._vr["gear"], self._vr["shiftCount"]
+        vr_request, vr_reduction = self._vr["iceTorqueRequest"], self._vr["torqueReductionRequest"]
         t, locks, last_gear, completed = p.time, 0, case.from_gear, False
         for _ in range(int(round(SHIFT_TIMEOUT / SAMPLE_STEP))):
+            if p.ice_request is not None:
+                # The engine controller takes the reduction asked at the last point off.
+                reduction = self.fmu.getReal([vr_reduction])[0]
+                request = max(p.ice_request - reduction, ZERO_NET_TORQUE_REQUEST)
+                self.fmu.setReal([vr_request], [request])
             self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=SAMPLE_STEP)
             t = round(t + SAMPLE_STEP, 9)
             gear, count = self.fmu.getInteger([vr_gear, vr_count])
