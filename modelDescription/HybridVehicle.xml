@@ -1784,7 +1784,7 @@
     </ScalarVariable>
     <!-- 408 -->
     <ScalarVariable name="gearbox.shift.downshiftSyncTime" valueReference="409" description="Power-on downshifts: duration of the smooth step along which the oncoming element brings the input from gearbox.shift.syncSlipOffset above the new synchronous speed down to it after the handover, so that it locks without a step in output torque (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.001" max="5.0" start="0.1"/>
+      <Real unit="s" min="0.001" max="5.0" start="0.07"/>
     </ScalarVariable>
   </ModelVariables>
 

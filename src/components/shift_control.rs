@@ -27,7 +27,8 @@
 //!   above its share of the load; *inertia phase* — the off-going capacity is set by the PI
 //!   controller so that the engine speed rises along the target trajectory to the new
 //!   synchronous speed plus `sync_slip_offset`; *torque phase* — the oncoming capacity ramps
-//!   up at `downshift_torque_rate` of output torque while the off-going element, still
+//!   up at `downshift_torque_rate` of output torque (the rate eased in and out at the ramp's
+//!   ends, `HANDOVER_EASE_TIME`) while the off-going element, still
 //!   speed-controlled, lets go of exactly what the oncoming one takes over (no tie-up; the
 //!   engine held above the new synchronous speed cannot flare); the oncoming element then
 //!   brings the engine down to synchronous along a smooth step over `downshift_sync_time` and
@@ -253,6 +254,16 @@ const ACCELERATION_FILTER: f64 = 0.01;
 /// torque arriving in the middle of the shift, so the flare stays within about that.
 const FLARE_GUARD_GAIN: f64 = 20.0;
 
+/// Power-on downshifts (and coast upshifts): the handover ramp's rate eases in and out over
+/// this time [s], a smooth step of the rate from zero to its constant value and back, instead
+/// of stepping at the ramp's start and end. The steps rang the tyre tread: on the default
+/// vehicle the 3 → 2 kickdown at part load (MG 120 N·m from 10 m/s) peaked at 11.95 m/s³ at the
+/// ramp's ends; eased over 20 ms, 9.83 m/s³ (over 30 ms, 9.50 m/s³, but the Gearbox rig's
+/// power-on 2 → 1 at 100 N·m from 2000 rpm then takes 1.007 s, over the 1.0 s target). The peak
+/// rate stays the same, so the handover lasts this much longer; the default
+/// `shift.downshiftSyncTime`, 0.07 s (was 0.1 s), takes some of it back (3 ms on that 2 → 1).
+const HANDOVER_EASE_TIME: f64 = 0.02;
+
 fn ramp(from: f64, to: f64, t: f64, duration: f64) -> f64 {
     if duration <= 0.0 || t >= duration {
         to
@@ -272,6 +283,31 @@ fn smooth_step(x: f64) -> f64 {
 fn smooth_step_rate(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);
     4.0 * x * (1.0 - x)
+}
+
+/// The handover ramp's share, 0 to 1 over `ramp + ease` seconds at time `t`: it rises at the
+/// constant rate 1/`ramp` in the middle and its rate eases in and out along the smooth step over
+/// `ease` at both ends (the integral of the smooth step over [0, u] is u³ − u⁴/2, half the rate
+/// times `ease` over a whole ease, so the share reaches 1 at `ramp + ease`). An `ease` longer than
+/// `ramp` is cut to it.
+fn eased_ramp(t: f64, ramp: f64, ease: f64) -> f64 {
+    let e = ease.min(ramp);
+    let total = ramp + e;
+    let t = t.clamp(0.0, total);
+    let eased = |t: f64| {
+        if e <= 0.0 {
+            return 0.0;
+        }
+        let u = t / e;
+        e / ramp * (u * u * u - 0.5 * u * u * u * u)
+    };
+    if t <= e {
+        eased(t)
+    } else if t >= ramp {
+        1.0 - eased(total - t)
+    } else {
+        (t - 0.5 * e) / ramp
+    }
 }
 
 /// PI speed controller with a clamped output: `base` (the feedforward) plus the gains on the
@@ -863,14 +899,15 @@ impl ShiftControl {
             }
             Phase::Torque => {
                 // Handover, then synchronization.
-                let ramp_time = Self::downshift_ramp_time(fb, tr, cal);
-                let s = tr.phase_time - ramp_time;
+                let (ramp_time, handover_time) = Self::downshift_handover(fb, tr, cal);
+                let s = tr.phase_time - handover_time;
                 if s <= 0.0 {
-                    // The oncoming share rises linearly, so that the output torque goes from
-                    // the old gear's to the new gear's at `downshift_torque_rate`; the off-going
-                    // element, speed-controlled, holds the input at the offset and carries
-                    // what the oncoming one does not yet take.
-                    let y = tr.phase_time / ramp_time;
+                    // The oncoming share rises at a constant rate, so that the output torque
+                    // goes from the old gear's to the new gear's at `downshift_torque_rate`,
+                    // the rate easing in and out at the ends (`HANDOVER_EASE_TIME`); the
+                    // off-going element, speed-controlled, holds the input at the offset and
+                    // carries what the oncoming one does not yet take.
+                    let y = eased_ramp(tr.phase_time, ramp_time, HANDOVER_EASE_TIME);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, t_ref * y);
                     let e = d * (Self::predicted_speed(fb, tr, cal) - w_end);
                     let ff = t_ref * (1.0 - y);
@@ -924,11 +961,22 @@ impl ShiftControl {
         (lo, hi.min(back(last + d)).max(lo))
     }
 
-    /// Duration of the handover ramp of a power-on downshift: the output torque changes from
-    /// what the off-going element transmitted at the end of the inertia phase (the demand,
+    /// The handover ramp of a power-on downshift, (ramp, total) [s]: the output torque changes
+    /// from what the off-going element transmitted at the end of the inertia phase (the demand,
     /// through the old gear: the torque hole may not be closed yet) to the new gear's,
     /// t_ref·|r_to|, at `downshift_torque_rate`, and never quicker than
-    /// `downshift_torque_phase_time`.
+    /// `downshift_torque_phase_time`: that is `ramp`, the constant-rate part's equivalent
+    /// duration (see [`eased_ramp`]); `total` adds the ease of its ends, which keeps the peak
+    /// rate. (Fitting the ease into the shortest handover instead raises the rate between the
+    /// ends: the default vehicle's 3 → 2 kickdown at part load then peaks at 12.0 m/s³.)
+    fn downshift_handover(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> (f64, f64) {
+        let ramp = Self::downshift_ramp_time(fb, tr, cal).max(cal.downshift_torque_phase_time);
+        (ramp, ramp + HANDOVER_EASE_TIME.min(ramp))
+    }
+
+    /// The time the handover's torque step takes at `downshift_torque_rate` of output torque
+    /// (the output torque going from the off-going element's share at the end of the inertia
+    /// phase to the new gear's, t_ref·|r_to|).
     fn downshift_ramp_time(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
         let r = |g: Gear| Self::ratio_of(fb, g);
         let start = if tr.last_demand >= 0.0 {
@@ -937,7 +985,7 @@ impl ShiftControl {
             tr.last_demand * r(tr.to)
         };
         let step = (tr.reference_torque * r(tr.to) - start).abs();
-        (step / cal.downshift_torque_rate).max(cal.downshift_torque_phase_time)
+        step / cal.downshift_torque_rate
     }
 
     fn engagement(&mut self, tr: &mut Transition, cal: &ShiftCalibration, h: f64) -> bool {
@@ -1008,7 +1056,7 @@ mod tests {
             fill_detection_pressure: 1.3e5,
             downshift_torque_phase_time: 0.1,
             downshift_torque_rate: 1600.0,
-            downshift_sync_time: 0.1,
+            downshift_sync_time: 0.07,
             pull_torque: 120.0,
         }
     }
@@ -1090,12 +1138,40 @@ mod tests {
         let factors = [[1.0; 5]; 7];
         let fb = feedback(&maps, &factors, 1e5, 214.0);
         // The off-going element carried all 100 N·m in 2nd: the step to 1st is 100 (3.53 − 2.14)
-        // = 139 N·m, 0.087 s at 1600 N·m/s, so the shortest handover, 0.1 s, applies.
-        let t = ShiftControl::downshift_ramp_time(&fb, &kickdown(100.0), &cal);
-        assert!((t - 0.1).abs() < 1e-12, "{t}");
+        // = 139 N·m, 0.087 s at 1600 N·m/s, so the shortest handover, 0.1 s, applies, and the
+        // ease of its ends adds HANDOVER_EASE_TIME.
+        let tr = kickdown(100.0);
+        let step =
+            100.0 * (ShiftControl::ratio_of(&fb, tr.to) - ShiftControl::ratio_of(&fb, tr.from));
+        let t = ShiftControl::downshift_ramp_time(&fb, &tr, &cal);
+        assert!(
+            (t - step / 1600.0).abs() < 1e-12 && (t - 0.087).abs() < 1e-3,
+            "{t}"
+        );
+        let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal);
+        assert!((ramp - 0.1).abs() < 1e-12, "{ramp}");
+        assert!(
+            (total - (0.1 + HANDOVER_EASE_TIME)).abs() < 1e-12,
+            "{total}"
+        );
         // Nothing carried (the torque hole still open): 353 N·m at 1600 N·m/s.
-        let t = ShiftControl::downshift_ramp_time(&fb, &kickdown(0.0), &cal);
+        let tr = kickdown(0.0);
+        let t = ShiftControl::downshift_ramp_time(&fb, &tr, &cal);
         assert!((t - 353.0 / 1600.0).abs() < 1e-12, "{t}");
+        let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal);
+        assert!(
+            ramp == t && (total - (t + HANDOVER_EASE_TIME)).abs() < 1e-15,
+            "{total}"
+        );
+        // An ease longer than the ramp is cut to it.
+        let mut short = cal.clone();
+        short.downshift_torque_phase_time = 0.01;
+        short.downshift_torque_rate = 1e9;
+        let (ramp, total) = ShiftControl::downshift_handover(&fb, &kickdown(100.0), &short);
+        assert!(
+            (ramp - 0.01).abs() < 1e-12 && (total - 0.02).abs() < 1e-12,
+            "{ramp} {total}"
+        );
     }
 
     #[test]
@@ -1105,6 +1181,40 @@ mod tests {
         cal.inertia_phase_time = cal.inertia_phase_timeout;
         let e = cal.validate("gearbox.").unwrap_err();
         assert!(e.contains("gearbox.shift.inertiaPhaseTime"), "{e}");
+    }
+
+    #[test]
+    fn eased_ramp_keeps_the_rate_and_eases_its_ends() {
+        let (ramp, ease) = (0.1, 0.03);
+        assert_eq!(eased_ramp(0.0, ramp, ease), 0.0);
+        assert!((eased_ramp(ramp + ease, ramp, ease) - 1.0).abs() < 1e-15);
+        assert!((eased_ramp(0.5 * (ramp + ease), ramp, ease) - 0.5).abs() < 1e-15);
+        // Continuous where the ease meets the linear part, and the rate there is 1/ramp.
+        let d = 1e-7;
+        for t in [ease, ramp] {
+            let (a, b) = (eased_ramp(t - d, ramp, ease), eased_ramp(t + d, ramp, ease));
+            assert!((b - a) / (2.0 * d) * ramp - 1.0 < 1e-6, "rate at {t}");
+            assert!(
+                (eased_ramp(t, ramp, ease) - 0.5 * (a + b)).abs() < 1e-9,
+                "jump at {t}"
+            );
+        }
+        // The rate starts and ends at zero and never exceeds 1/ramp.
+        let rate =
+            |t: f64| (eased_ramp(t + d, ramp, ease) - eased_ramp(t - d, ramp, ease)) / (2.0 * d);
+        assert!(rate(d) * ramp < 1e-4 && rate(ramp + ease - d) * ramp < 1e-4);
+        let mut y_last = 0.0;
+        for k in 1..=1300 {
+            let t = k as f64 * 1e-4;
+            let y = eased_ramp(t, ramp, ease);
+            assert!(
+                y >= y_last && y - y_last <= 1e-4 / ramp * (1.0 + 1e-9),
+                "at {t}"
+            );
+            y_last = y;
+        }
+        // No ease: the linear ramp.
+        assert!((eased_ramp(0.04, ramp, 0.0) - 0.4).abs() < 1e-15);
     }
 
     #[test]

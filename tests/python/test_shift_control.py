@@ -28,11 +28,12 @@ with both open, 100 / 220 - 0.35 = 0.10) and T the torque that can change the in
 A controller that follows a smooth trajectory takes longer than the bang-bang t_min: the bound
 used is fill (pulse + hold) + torque phase + end phase + 1.5 t_min, where that exceeds 1.0 s; on a
 power-on downshift the torque phase is the handover ramp, the step from the old gear's output
-torque to the new gear's over downshiftTorqueRate (at least downshiftTorquePhaseTime), plus the
-synchronization, downshiftSyncTime, and the help's ramps add t_ramps. E.g. a kickdown 3 -> 2 at
-30 N m from 3000 rpm: dw = 314 (2.14 / 1.48 - 1) = 140 rad/s, t_min = 0.45 x 140 / 150 = 0.42 s,
-t_help = 120 x 2.14 / 1600 = 0.16 s, t_ramps = 120 x 0.16 / 150 = 0.13 s, bound
-0.113 + 0.1 + 0.1 + 0.1 + 1.5 x 0.42 + 0.13 = 1.17 s (measured 1.12 s): the jerk limit on the help
+torque to the new gear's over downshiftTorqueRate (at least downshiftTorquePhaseTime) plus the
+20 ms over which its rate eases in and out, plus the synchronization, downshiftSyncTime, and the
+help's ramps add t_ramps. E.g. a kickdown 3 -> 2 at 30 N m from 3000 rpm: dw = 314 (2.14 / 1.48
+- 1) = 140 rad/s, t_min = 0.45 x 140 / 150 = 0.42 s, t_help = 120 x 2.14 / 1600 = 0.16 s,
+t_ramps = 120 x 0.16 / 150 = 0.13 s, bound 0.113 + (0.1 + 0.02 + 0.07) + 0.1 + 1.5 x 0.42 +
+0.13 = 1.17 s (measured 1.12 s): the jerk limit on the help
 costs the 0.17 s over 1.0 s. E.g.
 a coast 6 -> 4 at 2500 rpm: dw = 262 (1.156 / 0.677 - 1) = 185 rad/s, T = 120 - 15 = 105 N m,
 t_min = 0.45 x 185 / 105 = 0.79 s: no calibration with pullTorque = 120 N m shifts it in 1.0 s.
@@ -57,6 +58,9 @@ K0 = int(round(0.3 / H))  # the demand changes before this step
 MAX_DURATION = 1.0  # s
 MAX_FLARE = 200.0  # rpm
 MAX_JERK = 10.0  # m/s3, part load, default vehicle
+#: The handover ramp's rate eases in and out over this time (shift_control.rs
+#: HANDOVER_EASE_TIME), which lengthens the ramp by as much.
+HANDOVER_EASE_TIME = 0.02  # s
 
 
 def _start(md, name: str) -> float:
@@ -111,8 +115,8 @@ def duration_limit(kind: str, a: int, b: int, te: float, rpm: float, md) -> floa
         torque = p["pullTorque"] - abs(te)
     if kind == "kick":
         step = te * (closed_form_ratio(b) - closed_form_ratio(a))
-        handover = max(p["downshiftTorquePhaseTime"], step / p["downshiftTorqueRate"])
-        handover += p["downshiftSyncTime"]
+        ramp = max(p["downshiftTorquePhaseTime"], step / p["downshiftTorqueRate"])
+        handover = ramp + min(HANDOVER_EASE_TIME, ramp) + p["downshiftSyncTime"]
         handover += p["pullTorque"] * t_help / torque  # t_ramps
     else:
         handover = p["torquePhaseTime"]
@@ -206,16 +210,16 @@ def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):
 UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0), (5, 6, 30.0, 25.0)]
 # Power-on downshifts: the output torque comes back as a ramp at shift.downshiftTorqueRate while
 # the oncoming element still slips forward, and it locks along a smooth step (10.3 -> 8.6 m/s3 on
-# 6 -> 5 with rigid tyres). Not yet met: 3 -> 2 (42 -> 10.25 m/s3 rigid; with the tyres' slip, the
-# default, 12.1, and 11.95 since the speed controller restarts from the held load at the breakaway)
-# and 4 -> 3 (20 -> 15.2 rigid; 15.35 with slip, measured on 9abc800 and unchanged since; the
-# 18.0 quoted before was stale). On 4 -> 3 the peak is where the off-going
-# element breaks away: its capacity, lagging the falling command by the valve and piston, keeps
-# falling for some 20 ms after it, and the tread compliance then rings. On 3 -> 2 it is the
-# handover ramp's start and end, where its rate steps and rings the tread (easing that rate over
-# 30 ms gives 9.3 m/s3 but adds 30 ms: the Gearbox rig's 2 -> 1 then takes 1.010 s).
-DOWNSHIFTS_PART_LOAD = [(6, 5, 30.0, 25.0)]
-DOWNSHIFTS_PART_LOAD_NOT_MET = [(3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
+# 6 -> 5 with rigid tyres). 3 -> 2 (42 -> 10.25 m/s3 rigid; with the tyres' slip, the default,
+# 12.1, then 11.95 since the speed controller restarts from the held load at the breakaway)
+# peaked at the handover ramp's start and end, where its rate stepped and rang the tread: the
+# rate now eases in and out over 20 ms (shift_control.rs HANDOVER_EASE_TIME), 9.83 m/s3 (30 ms:
+# 9.50, but the Gearbox rig's 2 -> 1 above then takes 1.007 s). Not yet met: 4 -> 3 (20 -> 15.2
+# rigid; 15.35 with slip, measured on 9abc800 and unchanged by the ease). On 4 -> 3 the peak is
+# where the off-going element breaks away: its capacity, lagging the falling command by the valve
+# and piston, keeps falling for some 20 ms after it, and the tread compliance then rings.
+DOWNSHIFTS_PART_LOAD = [(6, 5, 30.0, 25.0), (3, 2, 120.0, 10.0)]
+DOWNSHIFTS_PART_LOAD_NOT_MET = [(4, 3, 60.0, 15.0)]
 
 
 def hybrid_shift(make_hybrid, a: int, b: int, mg: float, v: float) -> dict:
@@ -245,8 +249,8 @@ def test_part_load_shift_jerk_of_the_default_vehicle(make_hybrid, kind, a, b, mg
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "not met: measured 11.95 (3->2) and 15.35 m/s3 (4->3) with the default (slipping) tyres; the "
-    "peaks are the handover ramp's ends (3->2) and the off-going element's breakaway (4->3)"))
+    "not met: measured 15.35 m/s3 (4->3) with the default (slipping) tyres; the peak is the "
+    "off-going element's breakaway"))
 @pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_NOT_MET,
                          ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_NOT_MET])
 def test_part_load_power_on_downshift_jerk_not_yet_met(make_hybrid, a, b, mg, v):
