@@ -254,14 +254,15 @@ const ACCELERATION_FILTER: f64 = 0.01;
 /// torque arriving in the middle of the shift, so the flare stays within about that.
 const FLARE_GUARD_GAIN: f64 = 20.0;
 
-/// Power-on downshifts (and coast upshifts): the handover ramp's rate eases in and out over
-/// this time [s], a smooth step of the rate from zero to its constant value and back, instead
-/// of stepping at the ramp's start and end. The steps rang the tyre tread: on the default
-/// vehicle the 3 → 2 kickdown at part load (MG 120 N·m from 10 m/s) peaked at 11.95 m/s³ at the
-/// ramp's ends; eased over 20 ms, 9.83 m/s³ (over 30 ms, 9.50 m/s³, but the Gearbox rig's
-/// power-on 2 → 1 at 100 N·m from 2000 rpm then takes 1.007 s, over the 1.0 s target). The peak
-/// rate stays the same, so the handover lasts this much longer; the default
-/// `shift.downshiftSyncTime`, 0.07 s (was 0.1 s), takes some of it back (3 ms on that 2 → 1).
+/// Power-on downshifts (not their mirror image, the coast upshift: see `downshift`): the
+/// handover ramp's rate eases in and out over this time [s], a smooth step of the rate from
+/// zero to its constant value and back, instead of stepping at the ramp's start and end. The
+/// steps rang the tyre tread: on the default vehicle the 3 → 2 kickdown at part load (MG
+/// 120 N·m from 10 m/s) peaked at 11.95 m/s³ at the ramp's ends; eased over 20 ms, 9.83 m/s³
+/// (over 30 ms, 9.50 m/s³, but the Gearbox rig's power-on 2 → 1 at 100 N·m from 2000 rpm then
+/// takes 1.007 s, over the 1.0 s target). The peak rate stays the same, so the handover lasts
+/// this much longer; the default `shift.downshiftSyncTime`, 0.07 s (was 0.1 s), takes some of
+/// it back (3 ms on that 2 → 1).
 const HANDOVER_EASE_TIME: f64 = 0.02;
 
 fn ramp(from: f64, to: f64, t: f64, duration: f64) -> f64 {
@@ -899,7 +900,11 @@ impl ShiftControl {
             }
             Phase::Torque => {
                 // Handover, then synchronization.
-                let (ramp_time, handover_time) = Self::downshift_handover(fb, tr, cal);
+                // The ease only in power-on downshifts: in coast upshifts (d < 0) it measured
+                // worse on the map (coast 1 -> 2 at 3/4 load 35.4 -> 39.0 m/s3, coast 4 -> 6 at
+                // 1/4 load over 1.0 s).
+                let ease = if d > 0.0 { HANDOVER_EASE_TIME } else { 0.0 };
+                let (ramp_time, handover_time) = Self::downshift_handover(fb, tr, cal, ease);
                 let s = tr.phase_time - handover_time;
                 if s <= 0.0 {
                     // The oncoming share rises at a constant rate, so that the output torque
@@ -907,7 +912,7 @@ impl ShiftControl {
                     // the rate easing in and out at the ends (`HANDOVER_EASE_TIME`); the
                     // off-going element, speed-controlled, holds the input at the offset and
                     // carries what the oncoming one does not yet take.
-                    let y = eased_ramp(tr.phase_time, ramp_time, HANDOVER_EASE_TIME);
+                    let y = eased_ramp(tr.phase_time, ramp_time, ease);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, t_ref * y);
                     let e = d * (Self::predicted_speed(fb, tr, cal) - w_end);
                     let ff = t_ref * (1.0 - y);
@@ -969,9 +974,14 @@ impl ShiftControl {
     /// duration (see [`eased_ramp`]); `total` adds the ease of its ends, which keeps the peak
     /// rate. (Fitting the ease into the shortest handover instead raises the rate between the
     /// ends: the default vehicle's 3 → 2 kickdown at part load then peaks at 12.0 m/s³.)
-    fn downshift_handover(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> (f64, f64) {
+    fn downshift_handover(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        ease: f64,
+    ) -> (f64, f64) {
         let ramp = Self::downshift_ramp_time(fb, tr, cal).max(cal.downshift_torque_phase_time);
-        (ramp, ramp + HANDOVER_EASE_TIME.min(ramp))
+        (ramp, ramp + ease.min(ramp))
     }
 
     /// The time the handover's torque step takes at `downshift_torque_rate` of output torque
@@ -1148,7 +1158,7 @@ mod tests {
             (t - step / 1600.0).abs() < 1e-12 && (t - 0.087).abs() < 1e-3,
             "{t}"
         );
-        let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal);
+        let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
         assert!((ramp - 0.1).abs() < 1e-12, "{ramp}");
         assert!(
             (total - (0.1 + HANDOVER_EASE_TIME)).abs() < 1e-12,
@@ -1158,7 +1168,7 @@ mod tests {
         let tr = kickdown(0.0);
         let t = ShiftControl::downshift_ramp_time(&fb, &tr, &cal);
         assert!((t - 353.0 / 1600.0).abs() < 1e-12, "{t}");
-        let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal);
+        let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
         assert!(
             ramp == t && (total - (t + HANDOVER_EASE_TIME)).abs() < 1e-15,
             "{total}"
@@ -1167,7 +1177,8 @@ mod tests {
         let mut short = cal.clone();
         short.downshift_torque_phase_time = 0.01;
         short.downshift_torque_rate = 1e9;
-        let (ramp, total) = ShiftControl::downshift_handover(&fb, &kickdown(100.0), &short);
+        let (ramp, total) =
+            ShiftControl::downshift_handover(&fb, &kickdown(100.0), &short, HANDOVER_EASE_TIME);
         assert!(
             (ramp - 0.01).abs() < 1e-12 && (total - 0.02).abs() < 1e-12,
             "{ramp} {total}"
