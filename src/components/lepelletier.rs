@@ -30,7 +30,7 @@ impl Element {
         Element::B2,
     ];
 
-    pub fn index(self) -> usize {
+    pub const fn index(self) -> usize {
         self as usize
     }
 
@@ -38,6 +38,31 @@ impl Element {
         ["C1", "C2", "C3", "B1", "B2"][self.index()]
     }
 }
+
+/// [`Gear::driving_gear_locked_by`] for every mask of the five elements, worked out at compile
+/// time (it is asked at every internal step).
+const DRIVING_GEAR_LOCKED_BY: [Option<Gear>; 32] = {
+    let mut table = [None; 32];
+    let mut mask = 0;
+    while mask < 32 {
+        let mut found = None;
+        let mut count = 0;
+        let mut g = 0;
+        while g < Gear::DRIVING.len() {
+            let elements = Gear::DRIVING[g].elements();
+            if elements & mask == elements {
+                found = Some(Gear::DRIVING[g]);
+                count += 1;
+            }
+            g += 1;
+        }
+        if count == 1 {
+            table[mask as usize] = found;
+        }
+        mask += 1;
+    }
+    table
+};
 
 /// Gears the gearbox can be asked for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -81,9 +106,17 @@ impl Gear {
     }
 
     /// The elements engaged in this gear (spec section 4 element table) as a bit mask.
-    pub fn elements(self) -> u8 {
+    pub const fn elements(self) -> u8 {
         use Element::*;
-        let bits = |es: &[Element]| es.iter().fold(0u8, |m, e| m | 1 << e.index());
+        const fn bits(es: &[Element]) -> u8 {
+            let mut m = 0u8;
+            let mut i = 0;
+            while i < es.len() {
+                m |= 1 << es[i].index();
+                i += 1;
+            }
+            m
+        }
         match self {
             Gear::Forward(1) => bits(&[C2, B2]),
             Gear::Forward(2) => bits(&[C2, B1]),
@@ -113,6 +146,12 @@ impl Gear {
         Gear::Forward(6),
         Gear::Reverse,
     ];
+
+    /// The driving gear whose elements are all within `locked` (a bit mask of elements), if
+    /// exactly one is.
+    pub const fn driving_gear_locked_by(locked: u8) -> Option<Gear> {
+        DRIVING_GEAR_LOCKED_BY[(locked & 31) as usize]
+    }
 
     /// Index into per-gear tables ordered as [`Gear::DRIVING`].
     pub fn driving_index(self) -> Option<usize> {
@@ -374,5 +413,33 @@ impl GearTrain {
         for k in 0..3 {
             out[k] = mesh_loss_torque(self.efficiency[k], reactions[self.rows[k]], rel[k]);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compile_time_table_finds_the_one_locked_driving_gear() {
+        for mask in 0u8..32 {
+            let matching: Vec<Gear> = Gear::DRIVING
+                .iter()
+                .copied()
+                .filter(|g| g.elements() & mask == g.elements())
+                .collect();
+            let expected = (matching.len() == 1).then(|| matching[0]);
+            assert_eq!(
+                Gear::driving_gear_locked_by(mask),
+                expected,
+                "mask {mask:05b}"
+            );
+        }
+        // C1 + C2 lock 4th; C1 + C2 + C3 (the input lock) match 3rd, 4th and 5th: none alone.
+        assert_eq!(
+            Gear::driving_gear_locked_by(0b00011),
+            Some(Gear::Forward(4))
+        );
+        assert_eq!(Gear::driving_gear_locked_by(0b00111), None);
     }
 }

@@ -245,13 +245,7 @@ impl Transmission {
                 m
             }
         });
-        let mut found = Gear::DRIVING
-            .iter()
-            .filter(|g| g.elements() & mask == g.elements());
-        match (found.next(), found.next()) {
-            (Some(g), None) => Some(*g),
-            _ => None,
-        }
+        Gear::driving_gear_locked_by(mask)
     }
 
     /// The gear for the `gear` output: the locked one, during a shift the one being left.

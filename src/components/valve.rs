@@ -129,5 +129,4 @@ mod tests {
         // The remembered value is not part of a comparison.
         assert_eq!(v, Valve::steady(&p, 0.0));
     }
-
 }

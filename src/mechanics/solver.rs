@@ -247,6 +247,7 @@ impl Workspace {
     }
 }
 
+#[inline]
 fn speed(node: Node, omega: &[f64], driven: &[f64]) -> f64 {
     match node {
         Node::Ground => 0.0,
@@ -289,6 +290,7 @@ impl NetworkState {
         }
     }
 
+    #[inline]
     pub fn slip(&self, net: &Network, k: usize) -> f64 {
         let f = &net.frictions[k];
         speed(f.a, &self.omega, &[]) - speed(f.b, &self.omega, &[])

@@ -74,11 +74,7 @@ pub fn parse(args: &[&str]) -> std::result::Result<Options, String> {
     };
     let mut it = args.iter();
     while let Some(&arg) = it.next() {
-        let mut value = || {
-            it.next()
-                .map(|s| (*s).to_owned())
-                .ok_or_else(|| format!("{arg} needs a value"))
-        };
+        let mut value = || crate::util::option_value(&mut it, arg);
         match arg {
             "inprocess" | "fmpy" if opts.which != Which::Both => {
                 return Err("give at most one of inprocess, fmpy".to_owned())

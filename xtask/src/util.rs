@@ -160,3 +160,13 @@ pub fn write(path: &Path, contents: impl AsRef<[u8]>) -> Result<()> {
 pub fn create_dir_all(path: &Path) -> Result<()> {
     std::fs::create_dir_all(path).map_err(|e| format!("cannot create {}: {e}", rel(path)))
 }
+
+/// The value that follows option `arg` on a command line being parsed with `it`.
+pub fn option_value(
+    it: &mut std::slice::Iter<'_, &str>,
+    arg: &str,
+) -> std::result::Result<String, String> {
+    it.next()
+        .map(|s| (*s).to_owned())
+        .ok_or_else(|| format!("{arg} needs a value"))
+}
