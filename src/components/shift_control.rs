@@ -623,25 +623,19 @@ impl ShiftControl {
                 }
             }
             Phase::Torque => {
-                // After a detected (early) fill the off-going element releases from just above
-                // what it must hold, as after a full fill time.
-                if tr.phase_time <= h {
-                    let ready = Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
-                    tr.start_current[o] = tr.start_current[o].min(ready);
-                }
-                let on_target = Self::current_for(fb, tr.to, on, t_ref, 1.0 + cal.torque_margin);
-                self.currents[n] = ramp(
-                    tr.start_current[n],
-                    on_target,
-                    tr.phase_time,
-                    cal.torque_phase_time,
-                );
-                self.currents[o] = ramp(
-                    tr.start_current[o],
-                    0.0,
-                    tr.phase_time,
-                    cal.torque_phase_time,
-                );
+                // The handover runs in torque, not in current: the oncoming capacity rises and
+                // the off-going one falls by the same share y of the load, each turned into a
+                // current through its own characteristic. (Ramped linearly in current instead,
+                // the oncoming element spent the first part of the ramp below its kiss point,
+                // carrying nothing, while the off-going capacity already fell: the input flared
+                // and the flare guard below rang against the valve lag, e.g. power-on 3 -> 4
+                // at 3/4 load from 1600 rpm: 22.4 m/s3.)
+                let y = (tr.phase_time / cal.torque_phase_time).min(1.0);
+                let carried = t_ref * (1.0 + cal.torque_margin);
+                self.currents[n] =
+                    Self::controlled_current(fb, tr.to, on, carried * y).max(tr.start_current[n]);
+                let release = Self::controlled_current(fb, tr.from, off, carried * (1.0 - y));
+                self.currents[o] = if y >= 1.0 { 0.0 } else { release };
                 // Flare guard: should the input run up past the old synchronous speed (the
                 // off-going element let go before the oncoming one carries the load), the
                 // off-going element keeps what the oncoming one has not yet taken plus the
@@ -649,7 +643,6 @@ impl ShiftControl {
                 let (w_from, _) = Self::synchronous(fb, tr);
                 let flare = Self::predicted_speed(fb, tr, cal) - w_from - cal.sync_speed_tolerance;
                 if tr.power_on && tr.from.number() < tr.to.number() && flare > 0.0 {
-                    let y = (tr.phase_time / cal.torque_phase_time).min(1.0);
                     let hold = t_ref * (1.0 - y) + cal.slip_control_gain * flare;
                     let guard = Self::controlled_current(fb, tr.from, off, hold);
                     self.currents[o] = self.currents[o].max(guard);
