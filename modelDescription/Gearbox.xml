@@ -68,6 +68,9 @@
       <BaseUnit rad="1" s="-1"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -794,7 +797,7 @@
     </ScalarVariable>
     <!-- 178 -->
     <ScalarVariable name="shift.endTime" valueReference="178" description="End phase: ramp of the oncoming element to the hold current (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.001" max="5.0" start="0.1"/>
+      <Real unit="s" min="0.001" max="5.0" start="0.04"/>
     </ScalarVariable>
     <!-- 179 -->
     <ScalarVariable name="shift.torqueReductionFraction" valueReference="179" description="Inertia phase of upshifts: engine torque reduction asked, as a fraction of the input torque at shift start (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
@@ -1119,6 +1122,18 @@
     <!-- 269 -->
     <ScalarVariable name="shift.downshiftSyncTime" valueReference="269" description="Power-on downshifts: duration of the smooth step along which the oncoming element brings the input from shift.syncSlipOffset above the new synchronous speed down to it after the handover, so that it locks without a step in output torque (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.001" max="5.0" start="0.07"/>
+    </ScalarVariable>
+    <!-- 270 -->
+    <ScalarVariable name="shift.inertiaPhaseAcceleration" valueReference="270" description="Upshifts and coast downshifts (oncoming-controlled): largest input acceleration of the inertia phase's target trajectory, at its steepest point (1.5 times the speed step over the duration); a larger speed step takes longer than shift.inertiaPhaseTime, up to shift.inertiaPhaseTimeMax, so that the inertia torque passed to the output (and the jerk of its rise and fall) does not grow with the step (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" min="1.0" max="100000.0" start="350.0"/>
+    </ScalarVariable>
+    <!-- 271 -->
+    <ScalarVariable name="shift.inertiaPhaseTimeMax" valueReference="271" description="Upshifts and coast downshifts (oncoming-controlled): longest target trajectory of the inertia phase (shorter than shift.inertiaPhaseTimeout; below shift.inertiaPhaseTime every trajectory lasts that) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.02" max="5.0" start="0.45"/>
+    </ScalarVariable>
+    <!-- 272 -->
+    <ScalarVariable name="shift.torquePhaseRate" valueReference="272" description="Upshifts and coast downshifts: rate of the gearbox output torque in the torque phase; the phase lasts the step from the old gear's output torque to the new gear's over this rate, at least 0.05 s (about twice the valve and piston lag) and at most shift.torquePhaseTime (1600 N.m/s is 7 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1600.0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -67,8 +67,20 @@ pub struct ShiftCalibration {
     pub downshift_slip_fraction: f64,
     pub power_on_threshold: f64,
     pub sync_speed_tolerance: f64,
-    /// Duration of the target trajectory of the input speed in the inertia phase [s].
+    /// Duration of the target trajectory of the input speed in the inertia phase [s]: the
+    /// shortest one in oncoming-controlled shifts (see `inertia_phase_acceleration`).
     pub inertia_phase_time: f64,
+    /// Oncoming-controlled shifts: largest input acceleration of the trajectory, at its
+    /// steepest point [rad/s²]: a larger speed step takes longer than `inertia_phase_time`,
+    /// up to `inertia_phase_time_max`.
+    pub inertia_phase_acceleration: f64,
+    /// Oncoming-controlled shifts: longest trajectory [s] (below `inertia_phase_time`, every
+    /// trajectory lasts `inertia_phase_time`: a search may set the two independently).
+    pub inertia_phase_time_max: f64,
+    /// Upshifts and coast downshifts: rate of the gearbox output torque in the torque phase
+    /// [N·m/s]; the phase lasts the step from the old gear's output torque to the new gear's
+    /// over this rate, at least `MIN_TORQUE_PHASE_TIME` and at most `torque_phase_time`.
+    pub torque_phase_rate: f64,
     /// Proportional gain of the speed controller [N·m of input torque per rad/s].
     pub slip_control_gain: f64,
     /// Integral gain of the speed controller [N·m of input torque per rad].
@@ -101,6 +113,12 @@ impl ShiftCalibration {
             return Err(format!(
                 "{prefix}shift.fillHoldCurrent = {} A must not exceed {prefix}shift.holdCurrent = {} A",
                 self.fill_hold_current, self.hold_current
+            ));
+        }
+        if self.inertia_phase_time_max >= self.inertia_phase_timeout {
+            return Err(format!(
+                "{prefix}shift.inertiaPhaseTimeMax = {} s must be shorter than {prefix}shift.inertiaPhaseTimeout = {} s",
+                self.inertia_phase_time_max, self.inertia_phase_timeout
             ));
         }
         if self.inertia_phase_time >= self.inertia_phase_timeout {
@@ -264,6 +282,10 @@ const FLARE_GUARD_GAIN: f64 = 20.0;
 /// this much longer; the default `shift.downshiftSyncTime`, 0.07 s (was 0.1 s), takes some of
 /// it back (3 ms on that 2 → 1).
 const HANDOVER_EASE_TIME: f64 = 0.02;
+
+/// Shortest torque phase of an upshift [s]: the valve and piston lag the command by some
+/// 20–30 ms, and a handover quicker than about twice that no longer follows its ramp.
+const MIN_TORQUE_PHASE_TIME: f64 = 0.05;
 
 fn ramp(from: f64, to: f64, t: f64, duration: f64) -> f64 {
     if duration <= 0.0 || t >= duration {
@@ -532,6 +554,34 @@ impl ShiftControl {
         map.current_for(needed).max(map.kiss_current())
     }
 
+    /// Duration of the inertia phase's trajectory in an oncoming-controlled shift [s]: long
+    /// enough that the input's acceleration stays within `inertia_phase_acceleration` at the
+    /// smooth step's steepest point (1.5 Δω / T), within [`inertia_phase_time`,
+    /// `inertia_phase_time_max`]. The inertia torque the oncoming element passes to the output
+    /// is J·dω/dt: with one duration for every speed step, a large step (1 → 2 at high speed,
+    /// 134 rad/s) peaked at 4 times the acceleration of a small one, and its rise and fall set
+    /// the shift's jerk (power-on 1 → 2 at full load from 4000 rpm: 87 m/s³).
+    fn trajectory_time(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        let (w_from, w_to) = Self::synchronous(fb, tr);
+        let needed = 1.5 * (w_to - w_from).abs() / cal.inertia_phase_acceleration;
+        // (min, then max: a longest time below the shortest leaves the shortest.)
+        needed
+            .min(cal.inertia_phase_time_max)
+            .max(cal.inertia_phase_time)
+    }
+
+    /// Duration of an upshift's (or coast downshift's) torque phase [s]: the output torque
+    /// goes from the old gear's to the new gear's at `torque_phase_rate`, never quicker than
+    /// `MIN_TORQUE_PHASE_TIME` nor slower than `torque_phase_time`. A light load has a small
+    /// step and hands over quickly, which leaves its time to the inertia phase.
+    fn torque_phase_time(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        let ratio_step = (Self::ratio_of(fb, tr.from) - Self::ratio_of(fb, tr.to)).abs();
+        let step = tr.reference_torque * (1.0 + cal.torque_margin) * ratio_step;
+        (step / cal.torque_phase_rate)
+            .max(MIN_TORQUE_PHASE_TIME)
+            .min(cal.torque_phase_time)
+    }
+
     /// The input speed the speed controller acts on: measured plus look-ahead.
     fn predicted_speed(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
         fb.input_speed + cal.slip_control_look_ahead * tr.input_acceleration
@@ -630,7 +680,8 @@ impl ShiftControl {
                 // carrying nothing, while the off-going capacity already fell: the input flared
                 // and the flare guard below rang against the valve lag, e.g. power-on 3 -> 4
                 // at 3/4 load from 1600 rpm: 22.4 m/s3.)
-                let y = (tr.phase_time / cal.torque_phase_time).min(1.0);
+                let tp = Self::torque_phase_time(fb, tr, cal);
+                let y = (tr.phase_time / tp).min(1.0);
                 let carried = t_ref * (1.0 + cal.torque_margin);
                 self.currents[n] =
                     Self::controlled_current(fb, tr.to, on, carried * y).max(tr.start_current[n]);
@@ -647,7 +698,7 @@ impl ShiftControl {
                     let guard = Self::controlled_current(fb, tr.from, off, hold);
                     self.currents[o] = self.currents[o].max(guard);
                 }
-                if tr.phase_time >= cal.torque_phase_time {
+                if tr.phase_time >= tp {
                     Self::next_phase(tr, Phase::Inertia, &self.currents);
                 }
             }
@@ -656,7 +707,7 @@ impl ShiftControl {
                 // The input speed follows the smooth step from the old to the new synchronous
                 // speed; `dir` turns the error into "the oncoming element must transmit more".
                 let (w_from, w_to) = Self::synchronous(fb, tr);
-                let x = tr.phase_time / cal.inertia_phase_time;
+                let x = tr.phase_time / Self::trajectory_time(fb, tr, cal);
                 let dir = if tr.from.number() < tr.to.number() {
                     1.0
                 } else {
@@ -1052,6 +1103,9 @@ mod tests {
             power_on_threshold: 10.0,
             sync_speed_tolerance: 3.0,
             inertia_phase_time: 0.25,
+            inertia_phase_acceleration: 350.0,
+            inertia_phase_time_max: 0.45,
+            torque_phase_rate: 1600.0,
             slip_control_gain: 5.0,
             slip_control_integral_gain: 50.0,
             slip_control_look_ahead: 0.05,

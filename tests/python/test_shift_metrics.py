@@ -53,8 +53,10 @@ def _start(md, name: str) -> float:
 
 def test_upshift_phase_times_are_the_calibrated_ones(make_gearbox, gearbox_md):
     """Fill detection off (shift.fillDetectionPressure at its maximum, above any chamber
-    pressure of the fill-hold current): the fill lasts the calibrated pulse + hold time."""
-    dt = start_drivetrain(make_gearbox, 2, 150.0, values={"shift.fillDetectionPressure": 2e6})
+    pressure of the fill-hold current): the fill lasts the calibrated pulse + hold time; the
+    torque phase's rate at its minimum: the phase lasts its longest, shift.torquePhaseTime."""
+    dt = start_drivetrain(make_gearbox, 2, 150.0, values={"shift.fillDetectionPressure": 2e6,
+                                                          "shift.torquePhaseRate": 1.0})
     dt.run(2.0, {100: {"gearDemand": 3}})
     last = dt.last
     assert last["shiftCount"] == 1 and last["gear"] == 3

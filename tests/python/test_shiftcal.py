@@ -195,9 +195,16 @@ def test_rig_replays_a_shift_with_the_set_tunables(hv_fmu, vehicle_params):
         c = ShiftCase(ShiftKind.POWER_ON_UP, 2, 3, 0.5, "medium")
         a, b = rig.shift(c), rig.shift(c)
         assert a == b and a["completed"] and a["locks"] == 1
-        slow = rig.shift(c, {"gearbox.shift.torquePhaseTime": 0.45})
+        slow = rig.shift(c, {"gearbox.shift.torquePhaseTime": 0.45,
+                             "gearbox.shift.torquePhaseRate": 1.0})
         assert slow["lastShiftTorquePhaseTime"] == pytest.approx(0.45, abs=1e-9)
-        assert a["lastShiftTorquePhaseTime"] == pytest.approx(0.2, abs=1e-9)
+        # Default: the output torque steps from 2nd's to 3rd's at torquePhaseRate (the load,
+        # with the margin, times the ratio step), within [0.05 s, torquePhaseTime].
+        p = {n: float(vehicle_params[f"gearbox.shift.{n}"])
+             for n in ["torqueMargin", "torquePhaseRate", "torquePhaseTime"]}
+        step = a["iceTorque"] * (1.0 + p["torqueMargin"]) * (rig.ratios[2] - rig.ratios[3])
+        expected = min(max(step / p["torquePhaseRate"], 0.05), p["torquePhaseTime"])
+        assert a["lastShiftTorquePhaseTime"] == pytest.approx(expected, abs=0.01)
         assert rig.shift(c) == a  # the replay restores the state: nothing carries over
     finally:
         rig.close()
