@@ -1232,6 +1232,102 @@ mod tests {
         );
     }
 
+    /// A power-on 2 → 3 upshift (oncoming-controlled) in `phase`, 100 N·m of reference torque.
+    fn upshift_2_3(phase: Phase) -> Transition {
+        Transition {
+            kind: Kind::Upshift,
+            from: Gear::Forward(2),
+            to: Gear::Forward(3),
+            offgoing: Some(Element::B1),
+            oncoming: Some(Element::C3),
+            phase,
+            power_on: true,
+            ..kickdown(0.0)
+        }
+    }
+
+    #[test]
+    fn trajectory_lasts_the_speed_step_over_the_acceleration_limit() {
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        // Output at 100 rad/s: 2 → 3 is a step of 100 (2.14 − 1.48) = 66 rad/s, whose smooth step
+        // peaks at 350 rad/s² over 1.5 × 66 / 350 = 0.283 s.
+        let fb = feedback(&maps, &factors, 1e5, 214.0);
+        let t = ShiftControl::trajectory_time(&fb, &upshift_2_3(Phase::Inertia), &cal);
+        assert!((t - 1.5 * 66.0 / 350.0).abs() < 1e-9, "{t}");
+        // 1 → 2 (139 rad/s: 0.596 s) is cut to the longest, 0.45 s; 5 → 6 (19 rad/s: 0.081 s)
+        // lasts the shortest, 0.25 s.
+        let mut tr = upshift_2_3(Phase::Inertia);
+        (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
+        assert_eq!(ShiftControl::trajectory_time(&fb, &tr, &cal), 0.45);
+        (tr.from, tr.to) = (Gear::Forward(5), Gear::Forward(6));
+        assert_eq!(ShiftControl::trajectory_time(&fb, &tr, &cal), 0.25);
+        // A longest time below the shortest leaves the shortest.
+        let mut short = cal.clone();
+        short.inertia_phase_time_max = 0.1;
+        (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
+        assert_eq!(ShiftControl::trajectory_time(&fb, &tr, &short), 0.25);
+    }
+
+    #[test]
+    fn upshift_torque_phase_lasts_the_output_torque_step_over_its_rate() {
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let fb = feedback(&maps, &factors, 1e5, 214.0);
+        let mut tr = upshift_2_3(Phase::Torque);
+        // 300 N·m with the 20 % margin: 360 (2.14 − 1.48) = 237.6 N·m at 1600 N·m/s, 0.1485 s.
+        tr.reference_torque = 300.0;
+        let t = ShiftControl::torque_phase_time(&fb, &tr, &cal);
+        assert!((t - 360.0 * 0.66 / 1600.0).abs() < 1e-9, "{t}");
+        // 100 N·m: 0.0495 s, below the shortest phase; 1000 N·m: 0.495 s, above the longest.
+        tr.reference_torque = 100.0;
+        assert_eq!(
+            ShiftControl::torque_phase_time(&fb, &tr, &cal),
+            MIN_TORQUE_PHASE_TIME
+        );
+        tr.reference_torque = 1000.0;
+        assert_eq!(ShiftControl::torque_phase_time(&fb, &tr, &cal), 0.2);
+    }
+
+    #[test]
+    fn upshift_torque_phase_hands_the_load_over_in_torque() {
+        // The oncoming and the off-going capacities commanded add up to the load with its margin
+        // at every step of the phase (the test map: capacity 1000 N·m/A above the 0.15 A kiss
+        // point; factors of 1: element torque = input torque), the share moving linearly.
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let fb = feedback(&maps, &factors, 1e5, 214.0);
+        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+        let mut tr = upshift_2_3(Phase::Torque);
+        tr.reference_torque = 300.0;
+        let (o, n) = (Element::B1.index(), Element::C3.index());
+        let capacity = |i: f64| 1000.0 * (i - 0.15).max(0.0);
+        let carried = 300.0 * 1.2;
+        let duration = ShiftControl::torque_phase_time(&fb, &tr, &cal);
+        let h = 1e-3;
+        let mut steps = 0;
+        while tr.phase == Phase::Torque {
+            tr.phase_time += h;
+            control.upshift(&mut tr, &fb, &cal, h);
+            if tr.phase != Phase::Torque {
+                break;
+            }
+            let y = (tr.phase_time / duration).min(1.0);
+            let (on, off) = (capacity(control.currents[n]), capacity(control.currents[o]));
+            assert!((on - carried * y).abs() < 1e-6, "oncoming {on} at y = {y}");
+            assert!(
+                (off - carried * (1.0 - y)).abs() < 1e-6,
+                "off-going {off} at y = {y}"
+            );
+            steps += 1;
+        }
+        assert_eq!(tr.phase, Phase::Inertia);
+        assert_eq!(steps, (duration / h).round() as usize - 1);
+    }
+
     #[test]
     fn the_trajectory_must_end_before_the_timeout() {
         let mut cal = calibration();
