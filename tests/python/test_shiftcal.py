@@ -254,7 +254,8 @@ def test_small_seeded_search_lowers_a_bad_objective(hv_fmu, hv_info, vehicle_par
     def run(workers: int) -> calibrate.SearchResult:
         ev = calibrate.Evaluator(hv_fmu, parameters, points, workers, None)
         try:
-            return calibrate.search(ev, dims, 97, seed=7, batch=16, progress=False)
+            # A poor start: a larger step than the default's refinement of a tuned one.
+            return calibrate.search(ev, dims, 97, seed=7, batch=16, progress=False, sigma0=0.15)
         finally:
             ev.close()
 

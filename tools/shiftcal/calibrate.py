@@ -158,12 +158,15 @@ class SearchResult:
 def search(evaluate: Callable[[Sequence[Mapping[str, float]]], list[list[dict]]],
            dims: list[Dimension], n_trials: int, seed: int, batch: int, objectives: int = 1,
            comfort: str = "jerk", targets: Targets = Targets(), progress: bool = True,
-           method: str = "cmaes", sigma0: float = 0.15) -> SearchResult:
+           method: str = "cmaes", sigma0: float = 0.03) -> SearchResult:
     """The seeded search (module docstring). Trial 0 is the start calibration.
 
     ``method`` (one objective): ``cmaes``, CMA-ES (the ``cmaes`` package, by optuna's authors)
     started at the start calibration with step ``sigma0`` in bounds scaled to 0 .. 1: a local
-    search, for improving a calibration that is already near a good one; ``tpe``, optuna's
+    search, for improving a calibration that is already near a good one (the default step, 3 %
+    of each range, suits the tuned default calibration: from it, 200 trials over the 12 default
+    points found nothing better at 15 % and 1.751 -> 1.529 at 3 %; a poor start wants a larger
+    step); ``tpe``, optuna's
     multivariate TPE over the whole box. Two objectives always use optuna's NSGA-II."""
     from tqdm import tqdm
 
@@ -406,8 +409,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--objectives", type=int, choices=(1, 2), default=1)
     p.add_argument("--method", choices=("cmaes", "tpe"), default="cmaes",
                    help="one-objective optimizer: CMA-ES from the start calibration, or TPE")
-    p.add_argument("--sigma", type=float, default=0.15,
-                   help="CMA-ES initial step, as a fraction of each parameter's bounds")
+    p.add_argument("--sigma", type=float, default=0.03,
+                   help="CMA-ES initial step, as a fraction of each parameter's bounds (0.03 "
+                        "refines a tuned calibration; about 0.15 for a poor start)")
     p.add_argument("--comfort", choices=("jerk", "vdv"), default="jerk")
     p.add_argument("--space", type=Path, default=DEFAULT_SPACE, help="search configuration")
     p.add_argument("--start", type=Path, help="start calibration JSON (default: the vehicle file's values)")
