@@ -214,6 +214,13 @@ struct Transition {
     /// The oncoming element's fill has been detected (power-on downshifts, whose fill may
     /// complete during the inertia phase).
     filled: bool,
+    /// Off-going-controlled shifts: the off-going element has broken away (slipped) once.
+    /// The breakaway ramp runs only before that: run again on a re-lock, it restarted the
+    /// trajectory at its flat start, whose feedforward (the whole load) locked the element
+    /// again, a limit cycle of 2 ms slipping and 23 ms locked that held a kickdown in the old
+    /// gear indefinitely (HybridVehicle, power-on 2 -> 1 at full load from 1340 rpm with
+    /// `shift.fillPulseTime` 0.0355 s or `shift.slipControlLookAhead` 0.046 s).
+    broke_away: bool,
     /// Integral of the speed error of the speed controller [rad].
     integral: f64,
     /// Input speed at the last step [rad/s] and its rate, filtered [rad/s²]: the controller
@@ -522,6 +529,7 @@ impl ShiftControl {
             reference_torque: fb.drive_torque.abs().max(cal.min_reference_torque),
             power_on,
             filled: false,
+            broke_away: false,
             integral: 0.0,
             last_input_speed: fb.input_speed,
             input_acceleration: 0.0,
@@ -851,13 +859,18 @@ impl ShiftControl {
                 }
             }
             Phase::Inertia
-                if fb.locked[o] && !fb.locked[n] && tr.phase_time < cal.inertia_phase_timeout =>
+                if fb.locked[o]
+                    && !fb.locked[n]
+                    && !tr.broke_away
+                    && tr.time - cal.fill_pulse_time < cal.inertia_phase_timeout =>
             {
                 // Breakaway: the off-going element, filled with a margin above its load, still
                 // holds. Its capacity falls at `downshift_torque_rate` of output torque until
                 // it slips; only then does the trajectory start (the phase time is held at
                 // zero). A speed controller running against a locked element would wind up and
                 // drop the capacity, and with it the output torque, at once at the breakaway.
+                // (Bounded: the breakaway holds the phase time at zero, so it ends by the
+                // timeout counted from the end of the pulse.)
                 let r_from = Self::ratio_of(fb, tr.from);
                 let since = (tr.time - cal.fill_pulse_time).max(0.0);
                 let u =
@@ -883,6 +896,7 @@ impl ShiftControl {
                 tr.integral = 0.0;
             }
             Phase::Inertia => {
+                tr.broke_away = true;
                 // The off-going element lets the engine run up along the smooth step to just
                 // above the new synchronous speed; the oncoming one waits at its kiss point.
                 let x = tr.phase_time / cal.inertia_phase_time;
@@ -1158,6 +1172,7 @@ mod tests {
             reference_torque: 100.0,
             power_on: true,
             filled: true,
+            broke_away: true,
             integral: 0.0,
             last_input_speed: 0.0,
             input_acceleration: 0.0,

@@ -210,6 +210,23 @@ def test_rig_replays_a_shift_with_the_set_tunables(hv_fmu, vehicle_params):
         rig.close()
 
 
+@pytest.mark.parametrize("tuned", [{"gearbox.shift.fillPulseTime": 0.0355},
+                                   {"gearbox.shift.slipControlLookAhead": 0.046}],
+                         ids=["fillPulseTime", "slipControlLookAhead"])
+def test_kickdown_breaks_away_once(hv_fmu, vehicle_params, tuned):
+    """Regression: with either value (a 3-% step of the default search found them) the off-going
+    element of a full-load 2 -> 1 from low speed slipped for 2 ms and locked again for 23 ms, over
+    and over, because each lock restarted the breakaway ramp and the trajectory; the shift never
+    ended. The breakaway now runs once: the shift completes, within the target."""
+    rig = HybridRig(hv_fmu, vehicle_params)
+    try:
+        m = rig.shift(ShiftCase(ShiftKind.POWER_ON_DOWN, 2, 1, 1.0, "low"), tuned)
+        assert m["completed"] and m["locks"] == 1 and not m["lastShiftTieUp"]
+        assert m["lastShiftDuration"] <= 1.0, m["lastShiftDuration"]
+    finally:
+        rig.close()
+
+
 def test_calibration_json_round_trip(tmp_path, hv_fmu, hv_info, vehicle_params):
     values = {"gearbox.shift.fillPulseTime": 0.05, "gearbox.shift.torquePhaseTime": 0.27,
               "gearbox.shift.torqueReductionFraction": 0.33}
