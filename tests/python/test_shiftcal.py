@@ -227,6 +227,41 @@ def test_kickdown_breaks_away_once(hv_fmu, vehicle_params, tuned):
         rig.close()
 
 
+def test_every_shift_ends_under_any_searched_calibration(hv_fmu, hv_info, vehicle_params,
+                                                        monkeypatch):
+    """Robustness of the shift control against its calibration: every shift ends, whatever
+    calibration the search may try. Calibrations: 12 near the default (each parameter moved by
+    a normal step of 3 % of its range, as the default search steps: on the build before the fix
+    of test_kickdown_breaks_away_once, several of them held 2 -> 1 kickdowns at full load in the
+    breakaway limit cycle) and 8 drawn uniformly
+    from the whole search box; shifts: the 24 full-load power-on downshifts and 12 more drawn
+    from the map, seeded. Each phase has its timeout, so a shift lasts at most fill +
+    2 x shift.inertiaPhaseTimeout + end phase (< 4 s with the search's bounds): the rig waits 6 s."""
+    import random
+    import shiftcal.rig as rig_module
+
+    monkeypatch.setattr(rig_module, "SHIFT_TIMEOUT", 6.0)
+    config = json.loads(calibrate.DEFAULT_SPACE.read_text())
+    dims = calibrate.search_space(hv_info, config, {})
+    rnd = random.Random(11)
+
+    def near(d: calibrate.Dimension) -> float:
+        return min(d.high, max(d.low, d.start + rnd.gauss(0.0, 0.03) * (d.high - d.low)))
+
+    calibrations = ([{d.name: near(d) for d in dims} for _ in range(12)]
+                    + [{d.name: rnd.uniform(d.low, d.high) for d in dims} for _ in range(8)])
+    all_cases = cases.shift_map_cases()
+    full_load_kickdowns = [c for c in all_cases if c.kind == ShiftKind.POWER_ON_DOWN and c.load == 1.0]
+    sample = full_load_kickdowns + rnd.sample(all_cases, 12)
+    rig = HybridRig(hv_fmu, vehicle_params)
+    try:
+        stuck = [(k, c.key) for k, cal in enumerate(calibrations) for c in sample
+                 if not rig.shift(c, cal)["completed"]]
+    finally:
+        rig.close()
+    assert not stuck, f"shifts that did not end within 6 s (calibration, case): {stuck}"
+
+
 def test_calibration_json_round_trip(tmp_path, hv_fmu, hv_info, vehicle_params):
     values = {"gearbox.shift.fillPulseTime": 0.05, "gearbox.shift.torquePhaseTime": 0.27,
               "gearbox.shift.torqueReductionFraction": 0.33}
