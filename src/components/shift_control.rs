@@ -93,6 +93,9 @@ pub struct ShiftCalibration {
     pub sync_slip_offset: f64,
     /// Chamber pressure of the oncoming element that marks the end of its fill [Pa].
     pub fill_detection_pressure: f64,
+    /// Off-going-controlled shifts: rise of the waiting oncoming element's chamber pressure
+    /// above its lowest since the fill pulse that marks the piston's landing [Pa].
+    pub fill_landing_rise: f64,
     /// Largest input torque the speed controller lets an oncoming element pull with in the
     /// inertia phase (oncoming-controlled shifts; the help in power-on downshifts) [N·m].
     pub pull_torque: f64,
@@ -221,6 +224,10 @@ struct Transition {
     /// gear indefinitely (HybridVehicle, power-on 2 -> 1 at full load from 1340 rpm with
     /// `shift.fillPulseTime` 0.0355 s or `shift.slipControlLookAhead` 0.046 s).
     broke_away: bool,
+    /// Off-going-controlled shifts: the oncoming element's lowest chamber pressure since its
+    /// fill pulse ended [Pa] (the piston strokes at a flow-limited pressure; its landing on the
+    /// plates shows as a rise from there).
+    min_pressure: f64,
     /// Integral of the speed error of the speed controller [rad].
     integral: f64,
     /// Input speed at the last step [rad/s] and its rate, filtered [rad/s²]: the controller
@@ -530,6 +537,7 @@ impl ShiftControl {
             power_on,
             filled: false,
             broke_away: false,
+            min_pressure: f64::INFINITY,
             integral: 0.0,
             last_input_speed: fb.input_speed,
             input_acceleration: 0.0,
@@ -588,6 +596,20 @@ impl ShiftControl {
         (step / cal.torque_phase_rate)
             .max(MIN_TORQUE_PHASE_TIME)
             .min(cal.torque_phase_time)
+    }
+
+    /// Off-going-controlled shifts: whether the waiting oncoming element's piston has landed on
+    /// the plates, from its chamber pressure: at `fill_detection_pressure`, or
+    /// `fill_landing_rise` above its lowest value since the pulse ended. The oncoming element
+    /// then goes to its kiss point. The landing is what matters here: the element slips at the
+    /// whole speed step, so the capacity the fill-hold pressure gives it on the plates passes
+    /// straight to the output. Detected only at the absolute threshold, some 10 ms after the
+    /// landing, it had reached 20–48 N·m (C3, B2 on the Gearbox rig) and dipped the output
+    /// torque (coast 2 → 3 on the default vehicle: 14–19 m/s³ at every load).
+    fn landed(tr: &mut Transition, fb: &Feedback, n: usize, cal: &ShiftCalibration) -> bool {
+        let p = fb.chamber_pressure[n];
+        tr.min_pressure = tr.min_pressure.min(p);
+        p >= cal.fill_detection_pressure || p >= tr.min_pressure + cal.fill_landing_rise
     }
 
     /// The input speed the speed controller acts on: measured plus look-ahead.
@@ -884,7 +906,7 @@ impl ShiftControl {
                 // (kickdown 4 -> 3 at 1/4 load: 16 m/s³, ringing the tyre tread). Held, the
                 // element carries the input torque: the demand restarts from that.
                 tr.last_demand = u.max(fb.drive_torque.abs().min(hi));
-                if !tr.filled && fb.chamber_pressure[n] >= cal.fill_detection_pressure {
+                if !tr.filled && Self::landed(tr, fb, n, cal) {
                     tr.filled = true;
                 }
                 self.currents[n] = if tr.filled {
@@ -936,7 +958,7 @@ impl ShiftControl {
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));
                 // Until its fill is detected the oncoming element stays at the fill-hold
                 // current (its piston still moving to the plates), then at its kiss point.
-                if !tr.filled && fb.chamber_pressure[n] >= cal.fill_detection_pressure {
+                if !tr.filled && Self::landed(tr, fb, n, cal) {
                     tr.filled = true;
                 }
                 let waiting = if tr.filled {
@@ -1125,6 +1147,7 @@ mod tests {
             slip_control_look_ahead: 0.05,
             sync_slip_offset: 3.0,
             fill_detection_pressure: 1.3e5,
+            fill_landing_rise: 3000.0,
             downshift_torque_phase_time: 0.1,
             downshift_torque_rate: 1600.0,
             downshift_sync_time: 0.07,
@@ -1173,6 +1196,7 @@ mod tests {
             power_on: true,
             filled: true,
             broke_away: true,
+            min_pressure: f64::INFINITY,
             integral: 0.0,
             last_input_speed: 0.0,
             input_acceleration: 0.0,
@@ -1341,6 +1365,37 @@ mod tests {
         }
         assert_eq!(tr.phase, Phase::Inertia);
         assert_eq!(steps, (duration / h).round() as usize - 1);
+    }
+
+    #[test]
+    fn waiting_element_lands_when_its_pressure_rises_from_its_lowest() {
+        // After the pulse the chamber pressure falls to the stroking level (1.06 bar), then
+        // rises once the piston is on the plates: landed at 3000 Pa above the lowest, not on
+        // the fall; the absolute threshold still ends the wait on its own.
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let n = Element::B2.index();
+        let mut tr = kickdown(0.0);
+        let pressures = [
+            1.25e5, 1.15e5, 1.07e5, 1.06e5, 1.06e5, 1.075e5, 1.09e5, 1.2e5,
+        ];
+        let landed: Vec<bool> = pressures
+            .iter()
+            .map(|&p| ShiftControl::landed(&mut tr, &feedback(&maps, &factors, p, 214.0), n, &cal))
+            .collect();
+        assert_eq!(
+            landed,
+            [false, false, false, false, false, false, true, true]
+        );
+        let mut fresh = kickdown(0.0);
+        fresh.min_pressure = f64::INFINITY;
+        assert!(ShiftControl::landed(
+            &mut fresh,
+            &feedback(&maps, &factors, 1.3e5, 214.0),
+            n,
+            &cal
+        ));
     }
 
     #[test]

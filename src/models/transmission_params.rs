@@ -90,6 +90,7 @@ macro_rules! read_shift_settings {
                 slip_control_look_ahead: values.real(s::SLIP_CONTROL_LOOK_AHEAD),
                 sync_slip_offset: values.real(s::SYNC_SLIP_OFFSET),
                 fill_detection_pressure: values.real(s::FILL_DETECTION_PRESSURE),
+                fill_landing_rise: values.real(s::FILL_LANDING_RISE),
                 downshift_torque_phase_time: values.real(s::DOWNSHIFT_TORQUE_PHASE_TIME),
                 pull_torque: values.real(s::PULL_TORQUE),
                 downshift_torque_rate: values.real(s::DOWNSHIFT_TORQUE_RATE),

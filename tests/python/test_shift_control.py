@@ -214,12 +214,13 @@ UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0
 # 12.1, then 11.95 since the speed controller restarts from the held load at the breakaway)
 # peaked at the handover ramp's start and end, where its rate stepped and rang the tread: the
 # rate now eases in and out over 20 ms (shift_control.rs HANDOVER_EASE_TIME), 9.83 m/s3 (30 ms:
-# 9.50, but the Gearbox rig's 2 -> 1 above then takes 1.007 s). Not yet met: 4 -> 3 (20 -> 15.2
-# rigid; 15.35 with slip, measured on 9abc800 and unchanged by the ease). On 4 -> 3 the peak is
-# where the off-going element breaks away: its capacity, lagging the falling command by the valve
-# and piston, keeps falling for some 20 ms after it, and the tread compliance then rings.
-DOWNSHIFTS_PART_LOAD = [(6, 5, 30.0, 25.0), (3, 2, 120.0, 10.0)]
-DOWNSHIFTS_PART_LOAD_NOT_MET = [(4, 3, 60.0, 15.0)]
+# 9.50, but the Gearbox rig's 2 -> 1 above then takes 1.007 s). 4 -> 3 (20 -> 15.2 m/s3 rigid,
+# 15.35 with slip, a strict xfail until 2026-12-20) peaked just after the off-going element broke
+# away: the oncoming C3, waiting at the fill-hold current, landed on its plates and carried some
+# 20 N.m before the fill was detected at shift.fillDetectionPressure, slipping at the whole speed
+# step. Its landing is now detected by the chamber pressure's rise above its lowest since the
+# pulse (shift.fillLandingRise), and the element goes to its kiss point: 6.69 m/s3.
+DOWNSHIFTS_PART_LOAD = [(6, 5, 30.0, 25.0), (3, 2, 120.0, 10.0), (4, 3, 60.0, 15.0)]
 
 
 def hybrid_shift(make_hybrid, a: int, b: int, mg: float, v: float) -> dict:
@@ -246,14 +247,3 @@ def test_part_load_shift_jerk_of_the_default_vehicle(make_hybrid, kind, a, b, mg
     assert not last["lastShiftTieUp"]
     assert 0.0 < last["lastShiftPeakJerk"] <= MAX_JERK, (
         f"{a} -> {b} at MG {mg} N m, {v} m/s: peak jerk {last['lastShiftPeakJerk']:.1f} m/s3")
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "not met: measured 15.35 m/s3 (4->3) with the default (slipping) tyres; the peak is the "
-    "off-going element's breakaway"))
-@pytest.mark.parametrize("a,b,mg,v", DOWNSHIFTS_PART_LOAD_NOT_MET,
-                         ids=[f"{a}to{b}" for a, b, _, _ in DOWNSHIFTS_PART_LOAD_NOT_MET])
-def test_part_load_power_on_downshift_jerk_not_yet_met(make_hybrid, a, b, mg, v):
-    last = hybrid_shift(make_hybrid, a, b, mg, v)
-    assert last["shiftCount"] == 1 and last["gear"] == b
-    assert last["lastShiftPeakJerk"] <= MAX_JERK
