@@ -9,13 +9,15 @@
 //!   the fill is detected (the chamber pressure reaches `fill_detection_pressure`: once the
 //!   piston rests on the plates the flow stops and the chamber pressure rises to the valve
 //!   pressure; `fill_hold_time` bounds the wait), while the off-going pressure drops to just
-//!   above what it must hold; *torque phase* — the oncoming capacity ramps to the torque it must
-//!   carry in the new gear (plus a margin) while the off-going element is released; *inertia
-//!   phase* — the oncoming capacity is set by a PI controller so that the measured input speed
-//!   tracks a target trajectory, a smooth step (zero slope at both ends) from the old to the
-//!   new synchronous speed over `inertia_phase_time`; in power-on upshifts a torque reduction
-//!   is asked of the engine; it ends when the oncoming element locks; *end* — the oncoming
-//!   pressure ramps to the hold level.
+//!   above what it must hold; *torque phase* — the oncoming capacity rises to the torque it must
+//!   carry in the new gear (plus a margin) while the off-going capacity falls by the same share
+//!   of the load, the output torque moving at `torque_phase_rate`; *inertia phase* — the
+//!   oncoming capacity is set by a PI controller so that the measured input speed tracks a
+//!   target trajectory, a smooth step (zero slope at both ends) from the old to the new
+//!   synchronous speed over `inertia_phase_time`, longer for a large step (up to
+//!   `inertia_phase_time_max`, within `inertia_phase_acceleration`); in power-on upshifts a
+//!   torque reduction is asked of the engine; it ends when the oncoming element locks; *end* —
+//!   the oncoming pressure ramps to the hold level.
 //! * **Off-going-controlled shifts** — power-on downshifts (kickdown) and coast upshifts
 //!   (input torque below −`power_on_threshold`), where the load itself drives the input towards
 //!   the new synchronous speed (up in a kickdown, down in a coast upshift), so that only the
@@ -24,7 +26,9 @@
 //!   fall to synchronous during the torque phase, before the oncoming element could carry the
 //!   load: it locked, slipped and locked again, 19 shifts of the map.)
 //!   Kickdown: fill while the off-going element is brought to just
-//!   above its share of the load; *inertia phase* — the off-going capacity is set by the PI
+//!   above its share of the load; *breakaway* (once) — its capacity falls until it slips, the
+//!   oncoming element waiting at its kiss point once its piston has landed (`landed`);
+//!   *inertia phase* — the off-going capacity is set by the PI
 //!   controller so that the engine speed rises along the target trajectory to the new
 //!   synchronous speed plus `sync_slip_offset`; *torque phase* — the oncoming capacity ramps
 //!   up at `downshift_torque_rate` of output torque (the rate eased in and out at the ramp's
