@@ -110,7 +110,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 from .cases import ShiftCase, ShiftKind
 
@@ -269,32 +269,30 @@ def _feasible(pulse: Pulse, jerk: float, duration: float, tau: float) -> bool:
     return area >= pulse.area - tau * max(peak, 0.0)
 
 
+def _smallest_feasible(feasible: Callable[[float], bool], cap: float) -> float:
+    """The smallest x > 0 with ``feasible(x)`` (feasibility grows with x), by doubling from 1
+    then 60 bisections; inf if none up to ``cap``."""
+    lo, hi = 0.0, 1.0
+    while not feasible(hi):
+        hi *= 2.0
+        if hi > cap:
+            return math.inf
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
+    return hi
+
+
 def min_jerk(pulse: Pulse, duration: float, tau: float) -> float:
     """The smallest peak jerk (m/s3) of any profile that fits the pulse within ``duration``."""
     if duration <= 0.0:
         return math.inf
-    lo, hi = 0.0, 1.0
-    while not _feasible(pulse, hi, duration, tau):
-        hi *= 2.0
-        if hi > 1e7:
-            return math.inf
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if _feasible(pulse, mid, duration, tau) else (mid, hi)
-    return hi
+    return _smallest_feasible(lambda jerk: _feasible(pulse, jerk, duration, tau), 1e7)
 
 
 def min_duration(pulse: Pulse, jerk: float, tau: float) -> float:
     """The shortest duration (s) in which a profile of peak jerk ``jerk`` fits the pulse."""
-    lo, hi = 0.0, 1.0
-    while not _feasible(pulse, jerk, hi, tau):
-        hi *= 2.0
-        if hi > 1e4:
-            return math.inf
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if _feasible(pulse, jerk, mid, tau) else (mid, hi)
-    return hi
+    return _smallest_feasible(lambda duration: _feasible(pulse, jerk, duration, tau), 1e4)
 
 
 def controlling_ratios(r_from: float, r_to: float, input_torque: float) -> list[float]:
