@@ -1805,6 +1805,10 @@
     <ScalarVariable name="gearbox.shift.fillLandingRise" valueReference="483" description="Power-on downshifts and coast upshifts (off-going-controlled), where the oncoming element waits while the off-going one controls the speed change: rise of the oncoming element's chamber pressure above its lowest value since the fill pulse that marks its piston's landing on the plates (it then goes to its kiss point, before the fill-hold pressure gives it capacity that would pass to the output; the chamber pressure also ends the wait at gearbox.shift.fillDetectionPressure) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
+    <!-- 484 -->
+    <ScalarVariable name="gearbox.shift.inertiaFeedforward" valueReference="484" description="Inertia-phase feedforward: the input-side inertia (engine, damper, motor-generator and gearbox input shafts, referred to the gearbox input) that the speed controller assumes. The controlling element carries J times the target trajectory's acceleration from the start of the phase instead of the controller building it up with a lag: in power-on downshifts and coast upshifts the off-going element holds that much less; in upshifts and coast downshifts the oncoming element carries the larger of it and the gearbox.shift.inertiaPhaseMargin share of the reference torque. An effective value rather than the physical inertia: the speed controller carries the rest (0 leaves it all to the controller) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="100.0" start="0.1"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -45,6 +45,9 @@
 //! computed from the gear train's statics and the input torque at the start of the shift,
 //! turned into currents through each element's steady characteristic. The controller works on
 //! the input shaft torque [N·m] an element transmits: its gains do not depend on the load.
+//! In both inertia phases its feedforward includes the trajectory's inertia torque,
+//! `inertia_feedforward` × the trajectory's acceleration (`inertia_torque`), so that the
+//! controlling element carries it from the phase's start rather than the PI building it up.
 
 use super::lepelletier::{Element, Gear};
 use serde::{Deserialize, Serialize};
@@ -112,6 +115,8 @@ pub struct ShiftCalibration {
     /// Power-on downshifts: duration of the smooth step that brings the input from
     /// `sync_slip_offset` above the new synchronous speed down to it after the handover [s].
     pub downshift_sync_time: f64,
+    /// Input-side inertia the inertia phase's feedforward assumes [kg·m²] (0: none).
+    pub inertia_feedforward: f64,
 }
 
 impl ShiftCalibration {
@@ -590,6 +595,13 @@ impl ShiftControl {
             .max(cal.inertia_phase_time)
     }
 
+    /// Inertia torque [N·m] of the target trajectory, a smooth step of `speed_step` over
+    /// `duration`, at the fraction `x` of it: `shift.inertiaFeedforward` times the trajectory's
+    /// acceleration, Δω / T · 6x(1 − x) (1.5 Δω / T at its steepest point, 0 at both ends).
+    fn inertia_torque(cal: &ShiftCalibration, speed_step: f64, duration: f64, x: f64) -> f64 {
+        cal.inertia_feedforward * 1.5 * speed_step.abs() / duration * smooth_step_rate(x)
+    }
+
     /// Duration of an upshift's (or coast downshift's) torque phase [s]: the output torque
     /// goes from the old gear's to the new gear's at `torque_phase_rate`, never quicker than
     /// `MIN_TORQUE_PHASE_TIME` nor slower than `torque_phase_time`. A light load has a small
@@ -777,8 +789,17 @@ impl ShiftControl {
                     0.0
                 };
                 let carried = load * (1.0 + cal.torque_margin * (1.0 - smooth_step(x))) - reduction;
-                let base =
-                    carried + (reduction + cal.inertia_phase_margin * t_ref) * smooth_step_rate(x);
+                // The inertia torque J·dω/dt of the target trajectory (its acceleration is
+                // 1.5 Δω / T at the steepest point): the oncoming element decelerates the input
+                // in an upshift and pulls it up in a coast downshift, whatever the load.
+                let inertia_torque =
+                    Self::inertia_torque(cal, w_to - w_from, Self::trajectory_time(fb, tr, cal), x);
+                // The load-scaled margin is the older estimate of the same torque: the
+                // feedforward takes the larger of the two (their sum over-drove the loaded
+                // power-on upshifts, which the margin alone was tuned for; the inertia term
+                // alone left the light loads, where the margin is small, to the controller).
+                let margin = cal.inertia_phase_margin * t_ref * smooth_step_rate(x);
+                let base = carried + reduction * smooth_step_rate(x) + inertia_torque.max(margin);
                 let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
                 // Once the trajectory is over, an integral that an undershoot drove negative
                 // would hold the input off synchronous: the controller starts again from the
@@ -929,8 +950,14 @@ impl ShiftControl {
                 let target = w_from + (w_end - w_from) * smooth_step(x);
                 let predicted = Self::predicted_speed(fb, tr, cal);
                 let e = d * (predicted - target);
-                let base =
-                    t_ref * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x));
+                // The off-going element holds back what the input's inertia torque along the
+                // trajectory (J times its acceleration, 1.5 Δω / T at the steepest point) does
+                // not need.
+                let inertia_torque =
+                    Self::inertia_torque(cal, w_end - w_from, cal.inertia_phase_time, x);
+                let base = t_ref
+                    * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x))
+                    - inertia_torque;
                 // Split range: where releasing the off-going element is not enough (a light
                 // load cannot raise the engine speed in time) the oncoming element helps pull
                 // the input up, up to `pull_torque`, at the cost of a deeper torque hole. The
@@ -1156,6 +1183,7 @@ mod tests {
             downshift_torque_rate: 1600.0,
             downshift_sync_time: 0.07,
             pull_torque: 120.0,
+            inertia_feedforward: 0.0,
         }
     }
 
@@ -1287,6 +1315,57 @@ mod tests {
             power_on: true,
             ..kickdown(0.0)
         }
+    }
+
+    #[test]
+    fn inertia_feedforward_is_the_inertia_times_the_trajectory_acceleration() {
+        let mut cal = calibration();
+        cal.inertia_feedforward = 0.2;
+        // The trajectory w(t) = Δω · smooth_step(t / T), differentiated numerically: the
+        // feedforward must be J·dw/dt all along it (and 0 at both ends).
+        let (dw, duration) = (-75.0, 0.32);
+        let w = |t: f64| dw * smooth_step(t / duration);
+        for k in 0..=10 {
+            let t = duration * f64::from(k) / 10.0;
+            let d = 1e-6;
+            let rate = (w((t + d).min(duration)) - w((t - d).max(0.0))) / (2.0 * d);
+            let expected = 0.2 * rate.abs();
+            let got = ShiftControl::inertia_torque(&cal, dw, duration, t / duration);
+            assert!(
+                (got - expected).abs() < 1e-3 * (1.0 + expected),
+                "{k}: {got} vs {expected}"
+            );
+        }
+        // Its peak, 1.5 Δω / T · J: 70.3 N·m.
+        let peak = ShiftControl::inertia_torque(&cal, dw, duration, 0.5);
+        assert!((peak - 0.2 * 1.5 * 75.0 / 0.32).abs() < 1e-9, "{peak}");
+        cal.inertia_feedforward = 0.0;
+        assert_eq!(ShiftControl::inertia_torque(&cal, dw, duration, 0.5), 0.0);
+    }
+
+    #[test]
+    fn inertia_feedforward_raises_a_light_upshift_oncoming_current() {
+        // Power-on 2 -> 3 at hardly any load, halfway along its trajectory and on it (no
+        // speed error): with the feedforward the oncoming element carries J times the
+        // trajectory's acceleration, far above the load-scaled margin.
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let current = |j: f64| {
+            let mut cal = calibration();
+            cal.inertia_feedforward = j;
+            let mut fb = feedback(&maps, &factors, 1e5, 214.0);
+            let (w_from, w_to) = ShiftControl::synchronous(&fb, &upshift_2_3(Phase::Inertia));
+            let mut tr = upshift_2_3(Phase::Inertia);
+            tr.reference_torque = 1.0;
+            tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, &cal);
+            fb.input_speed = 0.5 * (w_from + w_to);
+            let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+            c.upshift(&mut tr, &fb, &cal, 1e-3);
+            c.currents[Element::C3.index()]
+        };
+        let (without, with) = (current(0.0), current(0.2));
+        // 0.2 kg.m2 x 1.5 x 66 rad/s / 0.283 s = 70 N.m: 0.07 A more on the 1000 N.m/A map.
+        assert!((with - without - 0.07).abs() < 0.005, "{without} -> {with}");
     }
 
     #[test]

@@ -95,6 +95,7 @@ macro_rules! read_shift_settings {
                 pull_torque: values.real(s::PULL_TORQUE),
                 downshift_torque_rate: values.real(s::DOWNSHIFT_TORQUE_RATE),
                 downshift_sync_time: values.real(s::DOWNSHIFT_SYNC_TIME),
+                inertia_feedforward: values.real(s::INERTIA_FEEDFORWARD),
             };
             calibration.validate(prefix)?;
             Ok(ShiftSettings {
