@@ -46,7 +46,8 @@
 //! turned into currents through each element's steady characteristic. The controller works on
 //! the input shaft torque [N·m] an element transmits: its gains do not depend on the load.
 //! In both inertia phases its feedforward includes the trajectory's inertia torque,
-//! `inertia_feedforward` × the trajectory's acceleration (`inertia_torque`), so that the
+//! `inertia_feedforward` (oncoming-controlled) or `inertia_feedforward_downshift`
+//! (off-going-controlled) × the trajectory's acceleration (`inertia_torque`), so that the
 //! controlling element carries it from the phase's start rather than the PI building it up.
 
 use super::lepelletier::{Element, Gear};
@@ -115,8 +116,11 @@ pub struct ShiftCalibration {
     /// Power-on downshifts: duration of the smooth step that brings the input from
     /// `sync_slip_offset` above the new synchronous speed down to it after the handover [s].
     pub downshift_sync_time: f64,
-    /// Input-side inertia the inertia phase's feedforward assumes [kg·m²] (0: none).
+    /// Upshifts and coast downshifts: inertia of the inertia phase's feedforward [kg·m²]
+    /// (0: none), an effective value that the speed controller completes.
     pub inertia_feedforward: f64,
+    /// Power-on downshifts and coast upshifts: the same for the off-going element [kg·m²].
+    pub inertia_feedforward_downshift: f64,
 }
 
 impl ShiftCalibration {
@@ -596,10 +600,10 @@ impl ShiftControl {
     }
 
     /// Inertia torque [N·m] of the target trajectory, a smooth step of `speed_step` over
-    /// `duration`, at the fraction `x` of it: `shift.inertiaFeedforward` times the trajectory's
+    /// `duration`, at the fraction `x` of it: the feedforward's `inertia` times the trajectory's
     /// acceleration, Δω / T · 6x(1 − x) (1.5 Δω / T at its steepest point, 0 at both ends).
-    fn inertia_torque(cal: &ShiftCalibration, speed_step: f64, duration: f64, x: f64) -> f64 {
-        cal.inertia_feedforward * 1.5 * speed_step.abs() / duration * smooth_step_rate(x)
+    fn inertia_torque(inertia: f64, speed_step: f64, duration: f64, x: f64) -> f64 {
+        inertia * 1.5 * speed_step.abs() / duration * smooth_step_rate(x)
     }
 
     /// Duration of an upshift's (or coast downshift's) torque phase [s]: the output torque
@@ -792,8 +796,12 @@ impl ShiftControl {
                 // The inertia torque J·dω/dt of the target trajectory (its acceleration is
                 // 1.5 Δω / T at the steepest point): the oncoming element decelerates the input
                 // in an upshift and pulls it up in a coast downshift, whatever the load.
-                let inertia_torque =
-                    Self::inertia_torque(cal, w_to - w_from, Self::trajectory_time(fb, tr, cal), x);
+                let inertia_torque = Self::inertia_torque(
+                    cal.inertia_feedforward,
+                    w_to - w_from,
+                    Self::trajectory_time(fb, tr, cal),
+                    x,
+                );
                 // The load-scaled margin is the older estimate of the same torque: the
                 // feedforward takes the larger of the two (their sum over-drove the loaded
                 // power-on upshifts, which the margin alone was tuned for; the inertia term
@@ -953,8 +961,12 @@ impl ShiftControl {
                 // The off-going element holds back what the input's inertia torque along the
                 // trajectory (J times its acceleration, 1.5 Δω / T at the steepest point) does
                 // not need.
-                let inertia_torque =
-                    Self::inertia_torque(cal, w_end - w_from, cal.inertia_phase_time, x);
+                let inertia_torque = Self::inertia_torque(
+                    cal.inertia_feedforward_downshift,
+                    w_end - w_from,
+                    cal.inertia_phase_time,
+                    x,
+                );
                 let base = t_ref
                     * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x))
                     - inertia_torque;
@@ -1184,6 +1196,7 @@ mod tests {
             downshift_sync_time: 0.07,
             pull_torque: 120.0,
             inertia_feedforward: 0.0,
+            inertia_feedforward_downshift: 0.0,
         }
     }
 
@@ -1319,28 +1332,25 @@ mod tests {
 
     #[test]
     fn inertia_feedforward_is_the_inertia_times_the_trajectory_acceleration() {
-        let mut cal = calibration();
-        cal.inertia_feedforward = 0.2;
         // The trajectory w(t) = Δω · smooth_step(t / T), differentiated numerically: the
         // feedforward must be J·dw/dt all along it (and 0 at both ends).
-        let (dw, duration) = (-75.0, 0.32);
+        let (j, dw, duration) = (0.2, -75.0, 0.32);
         let w = |t: f64| dw * smooth_step(t / duration);
         for k in 0..=10 {
             let t = duration * f64::from(k) / 10.0;
             let d = 1e-6;
             let rate = (w((t + d).min(duration)) - w((t - d).max(0.0))) / (2.0 * d);
-            let expected = 0.2 * rate.abs();
-            let got = ShiftControl::inertia_torque(&cal, dw, duration, t / duration);
+            let expected = j * rate.abs();
+            let got = ShiftControl::inertia_torque(j, dw, duration, t / duration);
             assert!(
                 (got - expected).abs() < 1e-3 * (1.0 + expected),
                 "{k}: {got} vs {expected}"
             );
         }
         // Its peak, 1.5 Δω / T · J: 70.3 N·m.
-        let peak = ShiftControl::inertia_torque(&cal, dw, duration, 0.5);
-        assert!((peak - 0.2 * 1.5 * 75.0 / 0.32).abs() < 1e-9, "{peak}");
-        cal.inertia_feedforward = 0.0;
-        assert_eq!(ShiftControl::inertia_torque(&cal, dw, duration, 0.5), 0.0);
+        let peak = ShiftControl::inertia_torque(j, dw, duration, 0.5);
+        assert!((peak - j * 1.5 * 75.0 / 0.32).abs() < 1e-9, "{peak}");
+        assert_eq!(ShiftControl::inertia_torque(0.0, dw, duration, 0.5), 0.0);
     }
 
     #[test]

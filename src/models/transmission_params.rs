@@ -96,6 +96,7 @@ macro_rules! read_shift_settings {
                 downshift_torque_rate: values.real(s::DOWNSHIFT_TORQUE_RATE),
                 downshift_sync_time: values.real(s::DOWNSHIFT_SYNC_TIME),
                 inertia_feedforward: values.real(s::INERTIA_FEEDFORWARD),
+                inertia_feedforward_downshift: values.real(s::INERTIA_FEEDFORWARD_DOWNSHIFT),
             };
             calibration.validate(prefix)?;
             Ok(ShiftSettings {
