@@ -733,8 +733,19 @@ impl ShiftControl {
                 let tp = Self::torque_phase_time(fb, tr, cal);
                 let y = (tr.phase_time / tp).min(1.0);
                 let carried = t_ref * (1.0 + cal.torque_margin);
-                self.currents[n] =
-                    Self::controlled_current(fb, tr.to, on, carried * y).max(tr.start_current[n]);
+                // A power-off upshift (the input torque within `power_on_threshold` of zero)
+                // has no load to hand over: the oncoming element waits at its kiss point while
+                // the off-going one lets go, and the inertia phase's feedforward brings in the
+                // inertia torque from zero. Raised to the reference torque (at least
+                // `min_reference_torque`, all of it excess at zero load) or held at its fill
+                // current, it started the speed change as a step within the torque phase
+                // (power-on 1 -> 2 at zero net engine torque, low speed: 20.7 m/s3).
+                let light = !tr.power_on && tr.from.number() < tr.to.number();
+                self.currents[n] = if light {
+                    Self::controlled_current(fb, tr.to, on, 0.0)
+                } else {
+                    Self::controlled_current(fb, tr.to, on, carried * y).max(tr.start_current[n])
+                };
                 let release = Self::controlled_current(fb, tr.from, off, carried * (1.0 - y));
                 self.currents[o] = if y >= 1.0 { 0.0 } else { release };
                 // Flare guard: should the input run up past the old synchronous speed (the
@@ -1328,6 +1339,29 @@ mod tests {
             power_on: true,
             ..kickdown(0.0)
         }
+    }
+
+    #[test]
+    fn a_power_off_upshift_hands_over_no_load() {
+        // 2 -> 3 in its torque phase, the oncoming C3 filled at 0.3 A: at zero input torque
+        // (power off) it waits at its kiss point; under power it rises from its fill current.
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let fb = feedback(&maps, &factors, 1e5, 214.0);
+        let current = |power_on: bool| {
+            let mut tr = upshift_2_3(Phase::Torque);
+            tr.power_on = power_on;
+            tr.reference_torque = cal.min_reference_torque;
+            tr.phase_time = 0.01;
+            tr.start_current[Element::C3.index()] = 0.3;
+            let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+            c.upshift(&mut tr, &fb, &cal, 1e-3);
+            c.currents[Element::C3.index()]
+        };
+        let kiss = maps[Element::C3.index()].kiss_current();
+        assert!((current(false) - kiss).abs() < 1e-12, "{}", current(false));
+        assert!(current(true) >= 0.3, "{}", current(true));
     }
 
     #[test]
