@@ -1026,7 +1026,18 @@ impl ShiftControl {
                 // the offset: the oncoming element then slips forward and transmits its
                 // capacity. (Locked already: the input crossed synchronous in a single step.)
                 let above = d * (fb.input_speed - w_to) >= 0.5 * cal.sync_slip_offset;
-                if fb.locked[n] || above || tr.phase_time >= cal.inertia_phase_timeout {
+                // Locked in this phase (a light load whose input crept up to synchronous with
+                // the help still on: the element caught it at zero slip with a few N·m), it must
+                // take the load before the need outgrows its lagging capacity: the end phase's
+                // current goes out in this very step. Passed through the handover first, one
+                // step each, the current rose 2 ms late and the element slipped again for 2 ms
+                // (Gearbox rig, kickdown 3 -> 2 at 30 N·m from 3000 rpm with a 180 N·m help:
+                // locked twice).
+                if fb.locked[n] {
+                    Self::next_phase(tr, Phase::End, &self.currents);
+                    return self.end_phase(tr, fb, cal);
+                }
+                if above || tr.phase_time >= cal.inertia_phase_timeout {
                     // The integral carries on: clearing it here would step the off-going
                     // capacity (and the output torque) at the start of the handover.
                     Self::next_phase(tr, Phase::Torque, &self.currents);
@@ -1362,6 +1373,30 @@ mod tests {
         let kiss = maps[Element::C3.index()].kiss_current();
         assert!((current(false) - kiss).abs() < 1e-12, "{}", current(false));
         assert!(current(true) >= 0.3, "{}", current(true));
+    }
+
+    #[test]
+    fn a_lock_in_a_kickdowns_inertia_phase_carries_the_load_in_the_same_step() {
+        // 2 -> 1: the oncoming B2 caught the input at synchronous with the help still on. In
+        // that very step the control is in its end phase and B2 has the current to carry its
+        // share of the reference torque with margin; the off-going B1 is open.
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let mut fb = feedback(&maps, &factors, 1e5, 353.0);
+        fb.locked[Element::B2.index()] = true;
+        let mut tr = kickdown(-5.0);
+        tr.phase_time = 0.3;
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.downshift(&mut tr, &fb, &cal, 1e-3);
+        assert_eq!(tr.phase, Phase::End);
+        let carry = maps[Element::B2.index()].current_for(100.0 * (1.0 + cal.torque_margin));
+        assert!(
+            c.currents[Element::B2.index()] >= carry - 1e-12,
+            "{:?}",
+            c.currents
+        );
+        assert_eq!(c.currents[Element::B1.index()], 0.0);
     }
 
     #[test]
