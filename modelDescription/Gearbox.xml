@@ -1147,6 +1147,10 @@
     <ScalarVariable name="shift.inertiaFeedforwardDownshift" valueReference="275" description="Power-on downshifts and coast upshifts (off-going-controlled): inertia of the inertia phase's feedforward. The off-going element holds this times the target trajectory's acceleration less than the load from the start of the phase, instead of the speed controller letting it go with a lag. An effective value rather than the physical input-side inertia: the speed controller carries the rest (0 leaves it all to the controller) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" min="0.0" max="100.0" start="0.1"/>
     </ScalarVariable>
+    <!-- 276 -->
+    <ScalarVariable name="lastShiftOncomingLocks" valueReference="276" description="Times the oncoming element went from slipping (or open) to locked during the last completed shift, counted at every internal step, so that a lock that slips again for a millisecond counts (1: it locked once)" causality="output" variability="discrete" initial="calculated">
+      <Integer />
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -1214,6 +1218,7 @@
       <Unknown index="247" dependencies=""/>
       <Unknown index="248" dependencies=""/>
       <Unknown index="249" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 250 251 252 253 254 255 256 257"/>
@@ -1279,6 +1284,7 @@
       <Unknown index="247" dependencies=""/>
       <Unknown index="248" dependencies=""/>
       <Unknown index="249" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

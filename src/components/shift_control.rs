@@ -468,6 +468,11 @@ impl ShiftControl {
         self.transition.as_ref().map(|t| t.from)
     }
 
+    /// The element the running shift engages (none in a shift to neutral).
+    pub fn oncoming(&self) -> Option<Element> {
+        self.transition.as_ref().and_then(|t| t.oncoming)
+    }
+
     /// Advances the control by `h` towards `demand`.
     pub fn step(&mut self, demand: Gear, fb: &Feedback, cal: &ShiftCalibration, h: f64) {
         self.finished = None;

@@ -36,6 +36,9 @@ pub struct ShiftQuality {
     /// Vibration dose value (∫ a_w⁴ dt)^(1/4) of the Wd-weighted longitudinal acceleration
     /// over the shift [m/s^1.75] (0 without a vehicle).
     pub vdv: f64,
+    /// Times the oncoming element went from slipping (or open) to locked (1: it locked once;
+    /// a lock that slips again and relocks counts twice, however briefly).
+    pub oncoming_locks: i32,
 }
 
 /// What one internal step of length `h` shows the monitor.
@@ -51,6 +54,8 @@ pub struct Sample {
     /// The phase whose rules set the step's pressures.
     pub phase: Phase,
     pub tie_up: bool,
+    /// Which elements (C1, C2, C3, B1, B2) are locked at the end of the step.
+    pub locked: [bool; 5],
     /// Longitudinal acceleration of the vehicle at the end of the step [m/s²], if any.
     pub vehicle_acceleration: Option<f64>,
 }
@@ -64,6 +69,10 @@ struct Running {
     torque_max: f64,
     /// ∫ a_w⁴ dt so far [m⁴/s⁷].
     dose: f64,
+    /// The oncoming element (index in C1, C2, C3, B1, B2), if the shift engages one.
+    oncoming: Option<usize>,
+    /// Whether it was locked at the end of the last step.
+    oncoming_locked: bool,
 }
 
 /// The vehicle side: filtered acceleration (for the jerk) and the weighting filter, which run
@@ -96,13 +105,16 @@ impl ShiftMonitor {
         }
     }
 
-    /// A shift between gears of these speed ratios begins.
-    pub fn start(&mut self, ratio_from: f64, ratio_to: f64) {
+    /// A shift between gears of these speed ratios begins; it engages the element `oncoming`
+    /// (index in C1, C2, C3, B1, B2), which is locked now or not.
+    pub fn start(&mut self, ratio_from: f64, ratio_to: f64, oncoming: Option<usize>, locked: bool) {
         let t = self.filtered_torque;
         self.running = Some(Running {
             torque_start: t,
             torque_min: t,
             torque_max: t,
+            oncoming,
+            oncoming_locked: locked,
             ..Default::default()
         });
         self.ratios = (ratio_from, ratio_to);
@@ -137,6 +149,12 @@ impl ShiftMonitor {
             .max((self.ratios.1 * s.w_out).abs());
         q.flare = q.flare.max(s.w_in.abs() - sync);
         q.tie_up |= s.tie_up;
+        if let Some(k) = r.oncoming {
+            if s.locked[k] && !r.oncoming_locked {
+                q.oncoming_locks += 1;
+            }
+            r.oncoming_locked = s.locked[k];
+        }
         if let (Some(jerk), Some(ride)) = (ride_jerk, self.ride.as_ref()) {
             q.vehicle_jerk = q.vehicle_jerk.max(jerk.abs());
             // Squares, not powi: powi's library routine differs between platforms' runtimes.
@@ -194,6 +212,7 @@ mod tests {
             element_work: [0.0; 5],
             phase,
             tie_up: false,
+            locked: [false; 5],
             vehicle_acceleration: accel,
         }
     }
@@ -204,7 +223,7 @@ mod tests {
     fn torque_ramp_of_known_jerk() {
         let (h, k) = (1e-3, 2000.0);
         let mut m = ShiftMonitor::new(100.0);
-        m.start(2.0, 1.5);
+        m.start(2.0, 1.5, None, false);
         for i in 1..=500 {
             m.sample(&sample(h, 100.0 + k * i as f64 * h, None, Phase::Torque));
         }
@@ -223,7 +242,7 @@ mod tests {
         let (h, j) = (1e-3, 4.0);
         let mut m = ShiftMonitor::new(0.0);
         m.sample(&sample(h, 0.0, Some(0.5), Phase::None));
-        m.start(2.0, 1.5);
+        m.start(2.0, 1.5, None, false);
         for i in 1..=500 {
             m.sample(&sample(
                 h,
@@ -253,7 +272,7 @@ mod tests {
             for k in 0..settle {
                 m.sample(&sample(h, 0.0, Some(a(k)), Phase::None));
             }
-            m.start(2.0, 1.5);
+            m.start(2.0, 1.5, None, false);
             for k in settle..settle + 8000 {
                 m.sample(&sample(h, 0.0, Some(a(k)), Phase::Inertia));
             }
@@ -275,7 +294,7 @@ mod tests {
         for _ in 0..100 {
             m.sample(&sample(h, 200.0, None, Phase::None));
         }
-        m.start(2.0, 1.5);
+        m.start(2.0, 1.5, None, false);
         // 200 → 80 (hole of 120 below the end value 150) → 400 (overshoot 200 over the start)
         // → 150, each held 0.2 s (20 τ: the filter settles to 2e-9).
         for (torque, phase) in [
@@ -305,5 +324,34 @@ mod tests {
         for (k, want) in [0.2, 0.2, 0.0, 0.2].into_iter().enumerate() {
             assert!((q.phase_time[k] - want).abs() < 1e-12);
         }
+    }
+
+    /// The oncoming element's locks, counted at every step: slipping, locked, slipping again
+    /// for 2 ms and locked counts twice; the other elements' locks and one held before the shift
+    /// do not count.
+    #[test]
+    fn oncoming_locks_count_every_relock() {
+        let h = 1e-3;
+        let b1 = 3;
+        let run = |pattern: &[(bool, usize)], locked_at_start: bool| {
+            let mut m = ShiftMonitor::new(0.0);
+            m.start(2.0, 1.5, Some(b1), locked_at_start);
+            for &(locked, steps) in pattern {
+                for _ in 0..steps {
+                    let mut s = sample(h, 0.0, None, Phase::Inertia);
+                    s.locked = [true, false, false, locked, false];
+                    m.sample(&s);
+                }
+            }
+            m.finish();
+            m.last.oncoming_locks
+        };
+        assert_eq!(run(&[(false, 300), (true, 100)], false), 1);
+        assert_eq!(
+            run(&[(false, 300), (true, 3), (false, 2), (true, 100)], false),
+            2
+        );
+        assert_eq!(run(&[(true, 100)], true), 0);
+        assert_eq!(run(&[(false, 300)], false), 0);
     }
 }

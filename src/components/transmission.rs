@@ -336,7 +336,10 @@ impl Transmission {
                     from.number(),
                     to.number()
                 );
-                self.monitor.start(self.ratio(from), self.ratio(to));
+                let oncoming = self.control.oncoming().map(Element::index);
+                let locked_now = oncoming.is_some_and(|i| locked[i]);
+                self.monitor
+                    .start(self.ratio(from), self.ratio(to), oncoming, locked_now);
             }
         }
         for i in 0..5 {
@@ -411,6 +414,9 @@ impl Transmission {
             element_work,
             phase: self.control.step_phase,
             tie_up,
+            locked: std::array::from_fn(|i| {
+                state.mode[self.train.element[i]] == FrictionMode::Locked
+            }),
             vehicle_acceleration,
         });
         if let Some((from, to, duration)) = self.control.finished {

@@ -138,6 +138,7 @@ macro_rules! write_shift_quality {
             values.set_real(*var, e);
         }
         values.set_boolean(v::LAST_SHIFT_TIE_UP, q.tie_up);
+        values.set_integer(v::LAST_SHIFT_ONCOMING_LOCKS, q.oncoming_locks);
         values.set_real(v::LAST_SHIFT_FLARE, q.flare);
         values.set_real(v::LAST_SHIFT_ENERGY, q.energy);
         values.set_integer(v::SHIFT_COUNT, monitor.count);

@@ -89,6 +89,7 @@ def run_shift(make_gearbox, a: int, b: int, te: float, rpm: float, t_run: float 
         flare_rpm=float(r["lastShiftFlare"][kend]) / RPM,
         tie_up=bool(r["lastShiftTieUp"][kend]) or bool(r["tieUp"][K0:].any()),
         locks=int(np.sum((state[1:] == 2) & (state[:-1] != 2))),
+        fmu_locks=int(r["lastShiftOncomingLocks"][kend]),
         gear_after=int(r["gear"][-1]),
         count=int(r["shiftCount"][-1]),
     )
@@ -192,6 +193,8 @@ def test_shift_map_sample_meets_the_targets(make_gearbox, gearbox_md, kind, a, b
     limit = duration_limit(kind, a, b, float(te), float(rpm), gearbox_md)
     check_targets(s, f"{kind} {a} -> {b} at {te} N m, {rpm} rpm", limit)
     assert s["gear_after"] == b
+    # The FMU's own count, from its internal steps, is the rig's count from the element state.
+    assert s["fmu_locks"] == s["locks"]
 
 
 def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):

@@ -75,6 +75,7 @@ def test_upshift_phase_times_are_the_calibrated_ones(make_gearbox, gearbox_md):
     assert last["lastShiftEnergyC3"] > 0.0 and last["lastShiftEnergyB1"] >= 0.0
     assert last["lastShiftEnergyC3"] + last["lastShiftEnergyB1"] > 0.99 * total
     assert not last["lastShiftTieUp"]
+    assert last["lastShiftOncomingLocks"] == 1
     # The output torque dips in the torque phase (the lower ratio) and returns: a hole, and
     # every figure finite and non-negative.
     for n in COMMON[:-1]:
@@ -114,6 +115,9 @@ def test_constant_slip_dissipation(make_gearbox):
     assert last["lastShiftEnergyC2"] < 1e-3 * closed_form
     assert last["lastShiftEnergyB1"] < 1e-2 * closed_form
     assert last["lastShiftTieUp"] == bool(np.any(res["tieUp"][sel]))
+    # C3 slips to the end: it never locked (the element's own state says the same).
+    assert not np.any(res["C3.state"][sel] == 2)
+    assert last["lastShiftOncomingLocks"] == 0
 
 
 def _gearbox_metrics(make_gearbox, h: float, name: str) -> dict:

@@ -5,9 +5,10 @@ point up (vehicle at the case's speed in the old gear, K0 closed, engine fired, 
 engine and MG torques, settled) and saves the FMU state just before the shift demand;
 :meth:`HybridRig.shift` restores that state, sets the tunable shift parameters (they take
 effect at the next shift), demands the new gear and steps until the shift completes. The
-metrics are the FMU's own ``lastShift*`` outputs, computed from its 1 ms internal steps, so
-the communication step only sets how finely the rig samples the engaged ``gear``, from which
-it counts how many times the oncoming gear locked (:data:`SAMPLE_STEP`).
+metrics are the FMU's own ``lastShift*`` outputs, computed from its 1 ms internal steps,
+including ``locks``, the FMU's ``lastShiftOncomingLocks`` (a lock that slips again for a
+millisecond counts twice: the engaged ``gear`` sampled at :data:`SAMPLE_STEP` would miss it), so
+the communication step only sets how often the engine's torque request follows the reduction.
 
 **The engine honours the gearbox's torque reduction**, as an engine controller would (and as
 the HybridController and the Gearbox rig of ``tests/python/test_shift_control.py`` do): in a
@@ -41,8 +42,8 @@ from .model import ModelInfo
 
 RPM = 30.0 / math.pi  # rad/s -> rpm
 
-#: Communication step while the shift runs: the lock count samples ``gear`` this often, so a
-#: re-slip shorter than this can be missed (the other metrics are exact: internal steps).
+#: Communication step while the shift runs: how often the engine's request follows the torque
+#: reduction and the rig checks whether the shift is over (the metrics are the FMU's, exact).
 SAMPLE_STEP = 0.01
 #: Longest time the rig waits for a shift to complete after the demand.
 SHIFT_TIMEOUT = 3.0
@@ -224,7 +225,7 @@ class HybridRig(FmuSession):
     def shift(self, case: ShiftCase, tunables: Mapping[str, float] | None = None) -> dict[str, Any]:
         """Replays the case's shift with the given tunable parameters (the others at their
         start values) and returns the metrics of the shift by output name, plus ``locks`` (times
-        the new gear locked), ``completed`` and the operating point (``engineRpm``,
+        the oncoming element locked: ``lastShiftOncomingLocks``), ``completed`` and the operating point (``engineRpm``,
         ``vehicleSpeed``, ``fullLoadTorque``, ``iceTorque``, ``mgTorque``, ``acceleration``,
         ``outputSpeed``: steady values just before the demand)."""
         p = self.prepare(case)
@@ -238,9 +239,9 @@ class HybridRig(FmuSession):
         if p.ice_request is not None:  # the unreduced request, whatever a replay left
             self.set({"iceTorqueRequest": p.ice_request})
         self.set({"gearDemand": case.to_gear})
-        vr_gear, vr_count = self._vr["gear"], self._vr["shiftCount"]
+        vr_count = self._vr["shiftCount"]
         vr_request, vr_reduction = self._vr["iceTorqueRequest"], self._vr["torqueReductionRequest"]
-        t, locks, last_gear, completed = p.time, 0, case.from_gear, False
+        t, completed = p.time, False
         for _ in range(int(round(SHIFT_TIMEOUT / SAMPLE_STEP))):
             if p.ice_request is not None:
                 # The engine controller takes the reduction asked at the last point off.
@@ -249,11 +250,7 @@ class HybridRig(FmuSession):
                 self.fmu.setReal([vr_request], [request])
             self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=SAMPLE_STEP)
             t = round(t + SAMPLE_STEP, 9)
-            gear, count = self.fmu.getInteger([vr_gear, vr_count])
-            if gear == case.to_gear and last_gear != case.to_gear:
-                locks += 1
-            last_gear = gear
-            if count > p.shift_count:
+            if self.fmu.getInteger([vr_count])[0] > p.shift_count:
                 completed = True
                 break
         out: dict[str, Any] = {}
@@ -264,6 +261,8 @@ class HybridRig(FmuSession):
             out[v.name] = self.get(v.name)
         if not completed:
             out["lastShiftDuration"] = math.inf
+        # (An unfinished shift's lastShift* outputs are the previous shift's.)
+        locks = int(out["lastShiftOncomingLocks"]) if completed else 0
         out.update(locks=locks, completed=completed, engineRpm=p.engine_rpm,
                    vehicleSpeed=p.vehicle_speed, fullLoadTorque=p.full_load_torque,
                    iceTorque=p.ice_torque, mgTorque=p.mg_torque, acceleration=p.acceleration,
