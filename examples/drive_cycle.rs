@@ -778,6 +778,7 @@ const RECORD: &[(&str, Fmu)] = &[
     ("lastShiftPeakJerk", Fmu::Vehicle),
     ("lastShiftFlare", Fmu::Vehicle),
     ("lastShiftTieUp", Fmu::Vehicle),
+    ("lastShiftOncomingLocks", Fmu::Vehicle),
     ("energy.fuel", Fmu::Vehicle),
     ("energy.battery", Fmu::Vehicle),
     ("energy.road", Fmu::Vehicle),

@@ -1148,7 +1148,7 @@
       <Real unit="kg.m2" min="0.0" max="100.0" start="0.1"/>
     </ScalarVariable>
     <!-- 276 -->
-    <ScalarVariable name="lastShiftOncomingLocks" valueReference="276" description="Times the oncoming element went from slipping (or open) to locked during the last completed shift, counted at every internal step, so that a lock that slips again for a millisecond counts (1: it locked once)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="lastShiftOncomingLocks" valueReference="276" description="Times the new gear engaged during the last completed shift: its elements went from not all locked to all locked (the oncoming element locking while the other holds), counted at every internal step, so that a lock that slips again for a millisecond counts twice (1: it locked once; 0: it never locked, or a shift to neutral)" causality="output" variability="discrete" initial="calculated">
       <Integer />
     </ScalarVariable>
   </ModelVariables>

@@ -468,11 +468,6 @@ impl ShiftControl {
         self.transition.as_ref().map(|t| t.from)
     }
 
-    /// The element the running shift engages (none in a shift to neutral).
-    pub fn oncoming(&self) -> Option<Element> {
-        self.transition.as_ref().and_then(|t| t.oncoming)
-    }
-
     /// Advances the control by `h` towards `demand`.
     pub fn step(&mut self, demand: Gear, fb: &Feedback, cal: &ShiftCalibration, h: f64) {
         self.finished = None;
@@ -496,7 +491,7 @@ impl ShiftControl {
         let done = match tr.kind {
             Kind::Upshift => self.upshift(&mut tr, fb, cal, h),
             Kind::OffgoingControlled => self.downshift(&mut tr, fb, cal, h),
-            Kind::Engagement => self.engagement(&mut tr, cal, h),
+            Kind::Engagement => self.engagement(&mut tr, fb, cal, h),
         };
         if done {
             self.engaged = tr.to;
@@ -1148,7 +1143,13 @@ impl ShiftControl {
         step / cal.downshift_torque_rate
     }
 
-    fn engagement(&mut self, tr: &mut Transition, cal: &ShiftCalibration, h: f64) -> bool {
+    fn engagement(
+        &mut self,
+        tr: &mut Transition,
+        fb: &Feedback,
+        cal: &ShiftCalibration,
+        h: f64,
+    ) -> bool {
         let wanted = tr.to.elements();
         let had = tr.from.elements();
         let fill_time = cal.fill_pulse_time + cal.fill_hold_time;
@@ -1159,6 +1160,12 @@ impl ShiftControl {
                 // Release what the new gear does not use.
                 self.currents[i] = ramp(tr.initial_current[i], 0.0, tr.time, cal.torque_phase_time);
             } else if had & bit != 0 {
+                self.currents[i] = cal.hold_current;
+            } else if fb.locked[i] {
+                // Locked already (a launch from the transmission lock: at standstill the
+                // element sticks as soon as its plates touch), it goes to its holding current at
+                // once. Left on the fill and the ramp, the creep torque outgrew its capacity, it
+                // slipped and locked again (WLTC: 6 launches and both stops).
                 self.currents[i] = cal.hold_current;
             } else {
                 self.currents[i] = match tr.phase {
@@ -1402,6 +1409,29 @@ mod tests {
             c.currents
         );
         assert_eq!(c.currents[Element::B1.index()], 0.0);
+    }
+
+    #[test]
+    fn an_engaging_element_that_locks_goes_to_its_holding_current() {
+        // Lock -> 1st at standstill: B2 engages (C2 stays, C1 and C3 let go). In the fill, B2
+        // is at the fill pulse's current until it locks, then at its holding current (the fill
+        // would have held it at the fill-hold current by then).
+        let cal = calibration();
+        let maps = maps();
+        let factors = [[1.0; 5]; 7];
+        let mut fb = feedback(&maps, &factors, 1e5, 0.0);
+        let mut c = ShiftControl::new(Gear::Lock, &cal);
+        c.step(Gear::Forward(1), &fb, &cal, 1e-3);
+        let b2 = Element::B2.index();
+        assert_eq!(c.phase(), Phase::Fill);
+        assert_eq!(c.currents[b2], cal.fill_pulse_current);
+        fb.locked[b2] = true;
+        for _ in 0..40 {
+            c.step(Gear::Forward(1), &fb, &cal, 1e-3);
+        }
+        assert_eq!(c.phase(), Phase::Fill);
+        assert_eq!(c.currents[b2], cal.hold_current);
+        assert_eq!(c.currents[Element::C2.index()], cal.hold_current);
     }
 
     #[test]

@@ -36,8 +36,9 @@ pub struct ShiftQuality {
     /// Vibration dose value (∫ a_w⁴ dt)^(1/4) of the Wd-weighted longitudinal acceleration
     /// over the shift [m/s^1.75] (0 without a vehicle).
     pub vdv: f64,
-    /// Times the oncoming element went from slipping (or open) to locked (1: it locked once;
-    /// a lock that slips again and relocks counts twice, however briefly).
+    /// Times the new gear engaged: its elements went from not all locked to all locked (in a
+    /// shift that swaps one element, the oncoming one locking while the other holds). 1: it
+    /// locked once; a lock that slips again and relocks counts twice, however briefly.
     pub oncoming_locks: i32,
 }
 
@@ -69,10 +70,10 @@ struct Running {
     torque_max: f64,
     /// ∫ a_w⁴ dt so far [m⁴/s⁷].
     dose: f64,
-    /// The oncoming element (index in C1, C2, C3, B1, B2), if the shift engages one.
-    oncoming: Option<usize>,
-    /// Whether it was locked at the end of the last step.
-    oncoming_locked: bool,
+    /// The new gear's elements (bit i: element i of C1, C2, C3, B1, B2; 0 for neutral).
+    new_elements: u8,
+    /// Whether they were all locked at the end of the last step.
+    engaged: bool,
 }
 
 /// The vehicle side: filtered acceleration (for the jerk) and the weighting filter, which run
@@ -105,16 +106,16 @@ impl ShiftMonitor {
         }
     }
 
-    /// A shift between gears of these speed ratios begins; it engages the element `oncoming`
-    /// (index in C1, C2, C3, B1, B2), which is locked now or not.
-    pub fn start(&mut self, ratio_from: f64, ratio_to: f64, oncoming: Option<usize>, locked: bool) {
+    /// A shift between gears of these speed ratios begins, towards the gear of the elements
+    /// `new_elements` (bit i: element i of C1, C2, C3, B1, B2); `locked`: which are locked now.
+    pub fn start(&mut self, ratio_from: f64, ratio_to: f64, new_elements: u8, locked: [bool; 5]) {
         let t = self.filtered_torque;
         self.running = Some(Running {
             torque_start: t,
             torque_min: t,
             torque_max: t,
-            oncoming,
-            oncoming_locked: locked,
+            new_elements,
+            engaged: Self::all_locked(new_elements, &locked),
             ..Default::default()
         });
         self.ratios = (ratio_from, ratio_to);
@@ -149,18 +150,22 @@ impl ShiftMonitor {
             .max((self.ratios.1 * s.w_out).abs());
         q.flare = q.flare.max(s.w_in.abs() - sync);
         q.tie_up |= s.tie_up;
-        if let Some(k) = r.oncoming {
-            if s.locked[k] && !r.oncoming_locked {
-                q.oncoming_locks += 1;
-            }
-            r.oncoming_locked = s.locked[k];
+        let engaged = Self::all_locked(r.new_elements, &s.locked);
+        if engaged && !r.engaged {
+            q.oncoming_locks += 1;
         }
+        r.engaged = engaged;
         if let (Some(jerk), Some(ride)) = (ride_jerk, self.ride.as_ref()) {
             q.vehicle_jerk = q.vehicle_jerk.max(jerk.abs());
             // Squares, not powi: powi's library routine differs between platforms' runtimes.
             let w2 = ride.weighted * ride.weighted;
             r.dose += w2 * w2 * s.h;
         }
+    }
+
+    /// Whether the elements of `mask` are all locked (never for an empty mask: neutral).
+    fn all_locked(mask: u8, locked: &[bool; 5]) -> bool {
+        mask != 0 && (0..5).all(|i| mask & (1 << i) == 0 || locked[i])
     }
 
     /// Advances the vehicle-side filters; returns the jerk of the step.
@@ -223,7 +228,7 @@ mod tests {
     fn torque_ramp_of_known_jerk() {
         let (h, k) = (1e-3, 2000.0);
         let mut m = ShiftMonitor::new(100.0);
-        m.start(2.0, 1.5, None, false);
+        m.start(2.0, 1.5, 0, [false; 5]);
         for i in 1..=500 {
             m.sample(&sample(h, 100.0 + k * i as f64 * h, None, Phase::Torque));
         }
@@ -242,7 +247,7 @@ mod tests {
         let (h, j) = (1e-3, 4.0);
         let mut m = ShiftMonitor::new(0.0);
         m.sample(&sample(h, 0.0, Some(0.5), Phase::None));
-        m.start(2.0, 1.5, None, false);
+        m.start(2.0, 1.5, 0, [false; 5]);
         for i in 1..=500 {
             m.sample(&sample(
                 h,
@@ -272,7 +277,7 @@ mod tests {
             for k in 0..settle {
                 m.sample(&sample(h, 0.0, Some(a(k)), Phase::None));
             }
-            m.start(2.0, 1.5, None, false);
+            m.start(2.0, 1.5, 0, [false; 5]);
             for k in settle..settle + 8000 {
                 m.sample(&sample(h, 0.0, Some(a(k)), Phase::Inertia));
             }
@@ -294,7 +299,7 @@ mod tests {
         for _ in 0..100 {
             m.sample(&sample(h, 200.0, None, Phase::None));
         }
-        m.start(2.0, 1.5, None, false);
+        m.start(2.0, 1.5, 0, [false; 5]);
         // 200 → 80 (hole of 120 below the end value 150) → 400 (overshoot 200 over the start)
         // → 150, each held 0.2 s (20 τ: the filter settles to 2e-9).
         for (torque, phase) in [
@@ -326,32 +331,43 @@ mod tests {
         }
     }
 
-    /// The oncoming element's locks, counted at every step: slipping, locked, slipping again
-    /// for 2 ms and locked counts twice; the other elements' locks and one held before the shift
-    /// do not count.
+    /// The new gear's engagements, counted at every step: 2nd (C2 + B1) from 1st, C2 held
+    /// throughout: B1 slipping, locked, slipping again for 2 ms and locked counts twice; C2
+    /// alone locking (the engagement from neutral) does not count until B1 holds too.
     #[test]
     fn oncoming_locks_count_every_relock() {
         let h = 1e-3;
-        let b1 = 3;
-        let run = |pattern: &[(bool, usize)], locked_at_start: bool| {
+        let second = (1 << 1) | (1 << 3);
+        let run = |pattern: &[([bool; 5], usize)]| {
             let mut m = ShiftMonitor::new(0.0);
-            m.start(2.0, 1.5, Some(b1), locked_at_start);
+            m.start(2.0, 1.5, second, pattern[0].0);
             for &(locked, steps) in pattern {
                 for _ in 0..steps {
                     let mut s = sample(h, 0.0, None, Phase::Inertia);
-                    s.locked = [true, false, false, locked, false];
+                    s.locked = locked;
                     m.sample(&s);
                 }
             }
             m.finish();
             m.last.oncoming_locks
         };
-        assert_eq!(run(&[(false, 300), (true, 100)], false), 1);
+        let slipping = [false, true, false, false, true];
+        let locked = [false, true, false, true, false];
+        let open = [false; 5];
+        let c2_only = [false, true, false, false, false];
+        assert_eq!(run(&[(slipping, 300), (locked, 100)]), 1);
         assert_eq!(
-            run(&[(false, 300), (true, 3), (false, 2), (true, 100)], false),
+            run(&[(slipping, 300), (locked, 3), (slipping, 2), (locked, 100)]),
             2
         );
-        assert_eq!(run(&[(true, 100)], true), 0);
-        assert_eq!(run(&[(false, 300)], false), 0);
+        assert_eq!(run(&[(locked, 100)]), 0);
+        assert_eq!(run(&[(slipping, 300)]), 0);
+        assert_eq!(run(&[(open, 50), (c2_only, 100), (locked, 100)]), 1);
+        // Neutral has no elements: nothing engages.
+        let mut m = ShiftMonitor::new(0.0);
+        m.start(2.0, 0.0, 0, open);
+        m.sample(&sample(h, 0.0, None, Phase::Fill));
+        m.finish();
+        assert_eq!(m.last.oncoming_locks, 0);
     }
 }

@@ -336,10 +336,8 @@ impl Transmission {
                     from.number(),
                     to.number()
                 );
-                let oncoming = self.control.oncoming().map(Element::index);
-                let locked_now = oncoming.is_some_and(|i| locked[i]);
                 self.monitor
-                    .start(self.ratio(from), self.ratio(to), oncoming, locked_now);
+                    .start(self.ratio(from), self.ratio(to), to.elements(), locked);
             }
         }
         for i in 0..5 {
