@@ -1132,8 +1132,8 @@
       <Real unit="s" min="0.02" max="5.0" start="0.45"/>
     </ScalarVariable>
     <!-- 272 -->
-    <ScalarVariable name="shift.torquePhaseRate" valueReference="272" description="Upshifts and coast downshifts: rate of the gearbox output torque in the torque phase; the phase lasts the step from the old gear's output torque to the new gear's over this rate, at least 0.05 s (about twice the valve and piston lag) and at most shift.torquePhaseTime (1600 N.m/s is 7 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1600.0"/>
+    <ScalarVariable name="shift.torquePhaseRate" valueReference="272" description="Upshifts and coast downshifts: rate of the gearbox output torque in the torque phase; the phase lasts the step from the old gear's output torque to the new gear's over this rate, at least 0.05 s (about twice the valve and piston lag) and at most shift.torquePhaseTime (1300 N.m/s is 5.7 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1300.0"/>
     </ScalarVariable>
     <!-- 273 -->
     <ScalarVariable name="shift.fillLandingRise" valueReference="273" description="Power-on downshifts and coast upshifts (off-going-controlled), where the oncoming element waits while the off-going one controls the speed change: rise of the oncoming element's chamber pressure above its lowest value since the fill pulse that marks its piston's landing on the plates (it then goes to its kiss point, before the fill-hold pressure gives it capacity that would pass to the output; the chamber pressure also ends the wait at shift.fillDetectionPressure) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
