@@ -1287,9 +1287,7 @@ mod tests {
 
     #[test]
     fn demand_moves_at_the_output_torque_rate_through_the_gear_it_acts_in() {
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let fb = feedback(&maps, &factors, 1e5, 214.0);
         // 1600 N·m/s for 1 ms is 1.6 N·m of output torque: through 2nd (2.14) while the
         // off-going element transmits the demand.
@@ -1308,9 +1306,7 @@ mod tests {
 
     #[test]
     fn handover_ramp_lasts_the_output_torque_step_over_the_rate() {
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let fb = feedback(&maps, &factors, 1e5, 214.0);
         // The off-going element carried all 100 N·m in 2nd: the step to 1st is 100 (3.53 − 2.14)
         // = 139 N·m, 0.087 s at 1600 N·m/s, so the shortest handover, 0.1 s, applies, and the
@@ -1368,9 +1364,7 @@ mod tests {
     fn a_power_off_upshift_hands_over_no_load() {
         // 2 -> 3 in its torque phase, the oncoming C3 filled at 0.3 A: at zero input torque
         // (power off) it waits at its kiss point; under power it rises from its fill current.
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let fb = feedback(&maps, &factors, 1e5, 214.0);
         let current = |power_on: bool| {
             let mut tr = upshift_2_3(Phase::Torque);
@@ -1392,9 +1386,7 @@ mod tests {
         // 2 -> 1: the oncoming B2 caught the input at synchronous with the help still on. In
         // that very step the control is in its end phase and B2 has the current to carry its
         // share of the reference torque with margin; the off-going B1 is open.
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let mut fb = feedback(&maps, &factors, 1e5, 353.0);
         fb.locked[Element::B2.index()] = true;
         let mut tr = kickdown(-5.0);
@@ -1416,9 +1408,7 @@ mod tests {
         // Lock -> 1st at standstill: B2 engages (C2 stays, C1 and C3 let go). In the fill, B2
         // is at the fill pulse's current until it locks, then at its holding current (the fill
         // would have held it at the fill-hold current by then).
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let mut fb = feedback(&maps, &factors, 1e5, 0.0);
         let mut c = ShiftControl::new(Gear::Lock, &cal);
         c.step(Gear::Forward(1), &fb, &cal, 1e-3);
@@ -1484,9 +1474,7 @@ mod tests {
 
     #[test]
     fn trajectory_lasts_the_speed_step_over_the_acceleration_limit() {
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         // Output at 100 rad/s: 2 → 3 is a step of 100 (2.14 − 1.48) = 66 rad/s, whose smooth step
         // peaks at 350 rad/s² over 1.5 × 66 / 350 = 0.283 s.
         let fb = feedback(&maps, &factors, 1e5, 214.0);
@@ -1508,9 +1496,7 @@ mod tests {
 
     #[test]
     fn upshift_torque_phase_lasts_the_output_torque_step_over_its_rate() {
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let fb = feedback(&maps, &factors, 1e5, 214.0);
         let mut tr = upshift_2_3(Phase::Torque);
         // 300 N·m with the 20 % margin: 360 (2.14 − 1.48) = 237.6 N·m at 1600 N·m/s, 0.1485 s.
@@ -1532,9 +1518,7 @@ mod tests {
         // The oncoming and the off-going capacities commanded add up to the load with its margin
         // at every step of the phase (the test map: capacity 1000 N·m/A above the 0.15 A kiss
         // point; factors of 1: element torque = input torque), the share moving linearly.
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let fb = feedback(&maps, &factors, 1e5, 214.0);
         let mut control = ShiftControl::new(Gear::Forward(2), &cal);
         let mut tr = upshift_2_3(Phase::Torque);
@@ -1569,9 +1553,7 @@ mod tests {
         // After the pulse the chamber pressure falls to the stroking level (1.06 bar), then
         // rises once the piston is on the plates: landed at 3000 Pa above the lowest, not on
         // the fall; the absolute threshold still ends the wait on its own.
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let n = Element::B2.index();
         let mut tr = kickdown(0.0);
         let pressures = [
@@ -1677,9 +1659,7 @@ mod tests {
     /// Runs the fill of a 1 → 2 upshift (oncoming B1) with the chamber pressure `pressure(k)`
     /// at step k; returns (pulse steps, fill steps).
     fn run_fill(pressure: impl Fn(usize) -> f64) -> (usize, usize) {
-        let cal = calibration();
-        let maps = maps();
-        let factors = [[1.0; 5]; 7];
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
         let mut c = ShiftControl::new(Gear::Forward(1), &cal);
         let b1 = Element::B1.index();
         let (mut pulse, mut fill) = (0, 0);
