@@ -797,7 +797,7 @@
     </ScalarVariable>
     <!-- 178 -->
     <ScalarVariable name="shift.endTime" valueReference="178" description="End phase: ramp of the oncoming element to the hold current (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.001" max="5.0" start="0.04"/>
+      <Real unit="s" min="0.001" max="5.0" start="0.03"/>
     </ScalarVariable>
     <!-- 179 -->
     <ScalarVariable name="shift.torqueReductionFraction" valueReference="179" description="Inertia phase of upshifts: engine torque reduction asked, as a fraction of the input torque at shift start (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
@@ -1141,7 +1141,7 @@
     </ScalarVariable>
     <!-- 274 -->
     <ScalarVariable name="shift.inertiaFeedforward" valueReference="274" description="Upshifts and coast downshifts (oncoming-controlled): inertia of the inertia phase's feedforward. The oncoming element carries the larger of this times the target trajectory's acceleration and the shift.inertiaPhaseMargin share of the reference torque from the start of the phase, instead of the speed controller building the inertia torque up with a lag. An effective value rather than the physical input-side inertia (engine, damper, motor-generator and gearbox input shafts): the speed controller carries the rest (0 leaves it all to the controller) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg.m2" min="0.0" max="100.0" start="0.2"/>
+      <Real unit="kg.m2" min="0.0" max="100.0" start="0.25"/>
     </ScalarVariable>
     <!-- 275 -->
     <ScalarVariable name="shift.inertiaFeedforwardDownshift" valueReference="275" description="Power-on downshifts and coast upshifts (off-going-controlled): inertia of the inertia phase's feedforward. The off-going element holds this times the target trajectory's acceleration less than the load from the start of the phase, instead of the speed controller letting it go with a lag. An effective value rather than the physical input-side inertia: the speed controller carries the rest (0 leaves it all to the controller) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
