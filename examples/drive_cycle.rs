@@ -779,6 +779,12 @@ const RECORD: &[(&str, Fmu)] = &[
     ("lastShiftFlare", Fmu::Vehicle),
     ("lastShiftTieUp", Fmu::Vehicle),
     ("lastShiftOncomingLocks", Fmu::Vehicle),
+    // The learned fill-pulse corrections (the shift control's fill adaptation).
+    ("gearbox.C1.fillAdaptation", Fmu::Vehicle),
+    ("gearbox.C2.fillAdaptation", Fmu::Vehicle),
+    ("gearbox.C3.fillAdaptation", Fmu::Vehicle),
+    ("gearbox.B1.fillAdaptation", Fmu::Vehicle),
+    ("gearbox.B2.fillAdaptation", Fmu::Vehicle),
     ("energy.fuel", Fmu::Vehicle),
     ("energy.battery", Fmu::Vehicle),
     ("energy.road", Fmu::Vehicle),

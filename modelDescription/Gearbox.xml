@@ -1151,6 +1151,38 @@
     <ScalarVariable name="lastShiftOncomingLocks" valueReference="276" description="Times the new gear engaged during the last completed shift: its elements went from not all locked to all locked (the oncoming element locking while the other holds), counted at every internal step, so that a lock that slips again for a millisecond counts twice (1: it locked once; 0: it never locked, or a shift to neutral)" causality="output" variability="discrete" initial="calculated">
       <Integer />
     </ScalarVariable>
+    <!-- 277 -->
+    <ScalarVariable name="shift.fillAdaptationGain" valueReference="277" description="Fill adaptation: how far an element's learned fill-pulse correction moves per second of error in its landing delay after a shift that filled it from drained (the landing is seen in its chamber pressure; a piston not landed shift.fillHoldTime after the pulse counts as landing then). A late landing lengthens the element's next pulse, an early one shortens it; 0 turns the adaptation off (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- 278 -->
+    <ScalarVariable name="shift.fillLandingDelay" valueReference="278" description="Fill adaptation: the delay from the end of the fill pulse to the piston's landing on the plates that the learned corrections aim at: long enough for the valve's pulse pressure to have decayed (a piston landing on it gives a capacity spike), short enough for a quick fill (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="0.5" start="0.04"/>
+    </ScalarVariable>
+    <!-- 279 -->
+    <ScalarVariable name="shift.fillAdaptationRange" valueReference="279" description="Fill adaptation: the largest learned correction of an element's fill pulse either way (a correction at this limit is logged: the fill volume then differs from the calibration by more than the adaptation may correct) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="0.1" start="0.01"/>
+    </ScalarVariable>
+    <!-- 280 -->
+    <ScalarVariable name="C1.fillAdaptation" valueReference="280" description="Fill adaptation of C1: the learned correction of its fill pulse, added to shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 281 -->
+    <ScalarVariable name="C2.fillAdaptation" valueReference="281" description="Fill adaptation of C2: the learned correction of its fill pulse, added to shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 282 -->
+    <ScalarVariable name="C3.fillAdaptation" valueReference="282" description="Fill adaptation of C3: the learned correction of its fill pulse, added to shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 283 -->
+    <ScalarVariable name="B1.fillAdaptation" valueReference="283" description="Fill adaptation of B1: the learned correction of its fill pulse, added to shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 284 -->
+    <ScalarVariable name="B2.fillAdaptation" valueReference="284" description="Fill adaptation of B2: the learned correction of its fill pulse, added to shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -1219,6 +1251,11 @@
       <Unknown index="248" dependencies=""/>
       <Unknown index="249" dependencies=""/>
       <Unknown index="266" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 250 251 252 253 254 255 256 257"/>
@@ -1285,6 +1322,11 @@
       <Unknown index="248" dependencies=""/>
       <Unknown index="249" dependencies=""/>
       <Unknown index="266" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

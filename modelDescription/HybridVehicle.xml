@@ -1817,6 +1817,38 @@
     <ScalarVariable name="lastShiftOncomingLocks" valueReference="486" description="Times the new gear engaged during the last completed shift: its elements went from not all locked to all locked (the oncoming element locking while the other holds), counted at every internal step, so that a lock that slips again for a millisecond counts twice (1: it locked once; 0: it never locked, or a shift to neutral)" causality="output" variability="discrete" initial="calculated">
       <Integer />
     </ScalarVariable>
+    <!-- 487 -->
+    <ScalarVariable name="gearbox.shift.fillAdaptationGain" valueReference="487" description="Fill adaptation: how far an element's learned fill-pulse correction moves per second of error in its landing delay after a shift that filled it from drained (the landing is seen in its chamber pressure; a piston not landed gearbox.shift.fillHoldTime after the pulse counts as landing then). A late landing lengthens the element's next pulse, an early one shortens it; 0 turns the adaptation off (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- 488 -->
+    <ScalarVariable name="gearbox.shift.fillLandingDelay" valueReference="488" description="Fill adaptation: the delay from the end of the fill pulse to the piston's landing on the plates that the learned corrections aim at: long enough for the valve's pulse pressure to have decayed (a piston landing on it gives a capacity spike), short enough for a quick fill (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="0.5" start="0.04"/>
+    </ScalarVariable>
+    <!-- 489 -->
+    <ScalarVariable name="gearbox.shift.fillAdaptationRange" valueReference="489" description="Fill adaptation: the largest learned correction of an element's fill pulse either way (a correction at this limit is logged: the fill volume then differs from the calibration by more than the adaptation may correct) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="0.1" start="0.01"/>
+    </ScalarVariable>
+    <!-- 490 -->
+    <ScalarVariable name="gearbox.C1.fillAdaptation" valueReference="490" description="Fill adaptation of C1: the learned correction of its fill pulse, added to gearbox.shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 491 -->
+    <ScalarVariable name="gearbox.C2.fillAdaptation" valueReference="491" description="Fill adaptation of C2: the learned correction of its fill pulse, added to gearbox.shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 492 -->
+    <ScalarVariable name="gearbox.C3.fillAdaptation" valueReference="492" description="Fill adaptation of C3: the learned correction of its fill pulse, added to gearbox.shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 493 -->
+    <ScalarVariable name="gearbox.B1.fillAdaptation" valueReference="493" description="Fill adaptation of B1: the learned correction of its fill pulse, added to gearbox.shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 494 -->
+    <ScalarVariable name="gearbox.B2.fillAdaptation" valueReference="494" description="Fill adaptation of B2: the learned correction of its fill pulse, added to gearbox.shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -1892,6 +1924,11 @@
       <Unknown index="395" dependencies=""/>
       <Unknown index="396" dependencies=""/>
       <Unknown index="415" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="289" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 359 360 361 362 363 364 365 366"/>
@@ -1965,6 +2002,11 @@
       <Unknown index="395" dependencies=""/>
       <Unknown index="396" dependencies=""/>
       <Unknown index="415" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -121,6 +121,14 @@ pub struct ShiftCalibration {
     pub inertia_feedforward: f64,
     /// Power-on downshifts and coast upshifts: the same for the off-going element [kg·m²].
     pub inertia_feedforward_downshift: f64,
+    /// Fill adaptation: change of an element's learned pulse correction per second of error
+    /// in its landing delay (0: no adaptation) [s/s].
+    pub fill_adaptation_gain: f64,
+    /// Fill adaptation: delay from the end of the fill pulse to the piston's landing on the
+    /// plates that the learned correction aims at [s].
+    pub fill_landing_delay: f64,
+    /// Fill adaptation: largest learned pulse correction either way [s].
+    pub fill_adaptation_range: f64,
 }
 
 impl ShiftCalibration {
@@ -251,6 +259,14 @@ struct Transition {
     /// step [N·m] (positive: the off-going element transmits it; negative: the oncoming helps),
     /// from which its rate limit starts.
     last_demand: f64,
+    /// Length of this shift's fill pulse [s]: `fill_pulse_time` plus the oncoming element's
+    /// learned correction.
+    pulse_time: f64,
+    /// Fill adaptation: whether this shift measures the oncoming element's fill (it started
+    /// drained, and the shift is a one-element swap), and the landing delay measured [s]
+    /// (after the pulse's end; `fill_hold_time` when the piston had not landed by then).
+    learns: bool,
+    landing_delay: Option<f64>,
     /// Currents at the start of the current phase (ramps start from there).
     start_current: [f64; 5],
     /// Currents when the transition began (releases ramp down from there).
@@ -289,7 +305,28 @@ pub struct ShiftControl {
     /// The phase whose rules set the currents of the last step (`None` outside shifts): the
     /// phase a step belongs to, even when the phase changes at its end.
     pub step_phase: Phase,
+    /// Fill adaptation: the learned correction of each element's fill pulse [s], in the
+    /// order of `Element::ALL`. Kept with the state, like a controller's adaptation memory.
+    pub fill_adaptation: [f64; 5],
+    /// Set for one step when a shift has updated an element's fill adaptation.
+    pub adapted: Option<FillAdaptation>,
 }
+
+/// One update of the fill adaptation, for the log.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FillAdaptation {
+    pub element: Element,
+    /// Measured delay from the end of the pulse to the landing [s].
+    pub landing_delay: f64,
+    /// The new learned correction [s].
+    pub correction: f64,
+    /// The correction is at `fill_adaptation_range`: the error may be larger than it corrects.
+    pub at_limit: bool,
+}
+
+/// Chamber pressure below which an element counts as drained [Pa]: its lines hold less oil
+/// than the clearance volume, so a fill from there measures the whole fill volume.
+const DRAINED_PRESSURE: f64 = 1.0e4;
 
 /// Time constant of the filter on the measured input acceleration [s].
 const ACCELERATION_FILTER: f64 = 0.01;
@@ -412,6 +449,9 @@ impl ShiftControl {
                 );
             }
         }
+        if !self.fill_adaptation.iter().all(|x| x.is_finite()) {
+            return Err("shift control: a fill adaptation in the state is not finite".into());
+        }
         if let Some((a, b, _)) = self.finished {
             gears.extend([a, b]);
         }
@@ -436,6 +476,8 @@ impl ShiftControl {
             finished: None,
             started: None,
             step_phase: Phase::None,
+            fill_adaptation: [0.0; 5],
+            adapted: None,
         };
         s.currents = s.steady_currents(gear, cal);
         s
@@ -472,6 +514,7 @@ impl ShiftControl {
     pub fn step(&mut self, demand: Gear, fb: &Feedback, cal: &ShiftCalibration, h: f64) {
         self.finished = None;
         self.started = None;
+        self.adapted = None;
         if self.transition.is_none() && demand != self.engaged {
             self.start(demand, fb, cal);
         }
@@ -493,7 +536,19 @@ impl ShiftControl {
             Kind::OffgoingControlled => self.downshift(&mut tr, fb, cal, h),
             Kind::Engagement => self.engagement(&mut tr, fb, cal, h),
         };
+        if tr.learns && tr.landing_delay.is_none() {
+            // Off-going-controlled shifts detect the landing themselves (`filled`); a piston
+            // not landed `fill_hold_time` after the pulse counts as landing then (the most an
+            // underfill can teach in one shift).
+            let since = tr.time - tr.pulse_time;
+            if tr.kind == Kind::OffgoingControlled && tr.filled {
+                tr.landing_delay = Some(since.max(0.0));
+            } else if since >= cal.fill_hold_time {
+                tr.landing_delay = Some(cal.fill_hold_time);
+            }
+        }
         if done {
+            self.learn_fill(&tr, cal);
             self.engaged = tr.to;
             self.currents = self.steady_currents(tr.to, cal);
             self.torque_reduction_request = 0.0;
@@ -537,6 +592,15 @@ impl ShiftControl {
         } else {
             Kind::Engagement
         };
+        // A one-element swap fills its oncoming element with the pulse corrected by what the
+        // element's earlier fills taught (an engagement fills several: it keeps the pulse).
+        let adapted = oncoming.filter(|_| kind != Kind::Engagement);
+        let correction = adapted.map_or(0.0, |e| {
+            let r = cal.fill_adaptation_range;
+            self.fill_adaptation[e.index()].clamp(-r, r)
+        });
+        let learns = cal.fill_adaptation_gain > 0.0
+            && adapted.is_some_and(|e| fb.chamber_pressure[e.index()] < DRAINED_PRESSURE);
         self.transition = Some(Transition {
             kind,
             from,
@@ -556,6 +620,9 @@ impl ShiftControl {
             input_acceleration: 0.0,
             last_demand: fb.drive_torque.abs().max(cal.min_reference_torque)
                 * (1.0 + cal.torque_margin),
+            pulse_time: (cal.fill_pulse_time + correction).max(0.0),
+            learns,
+            landing_delay: None,
             start_current: self.currents,
             initial_current: self.currents,
         });
@@ -632,6 +699,34 @@ impl ShiftControl {
         p >= cal.fill_detection_pressure || p >= tr.min_pressure + cal.fill_landing_rise
     }
 
+    /// Fill adaptation after a shift that measured its oncoming element's landing: the
+    /// element's pulse correction moves by `fill_adaptation_gain` times the landing delay's
+    /// error, within `fill_adaptation_range`. A late landing (too little oil in the pulse: the
+    /// piston finishes its stroke on the small fill-hold flow) lengthens the next pulse; an
+    /// early one (the pulse overfills: the piston lands while the valve still delivers pulse
+    /// pressure, a capacity spike) shortens it. Production controllers adapt the fill from
+    /// shift to shift in the same way, since fill volumes vary from unit to unit and with wear.
+    fn learn_fill(&mut self, tr: &Transition, cal: &ShiftCalibration) {
+        let (Some(delay), Some(on)) = (tr.landing_delay, tr.oncoming) else {
+            return;
+        };
+        if !tr.learns {
+            return;
+        }
+        let r = cal.fill_adaptation_range;
+        let i = on.index();
+        let old = self.fill_adaptation[i].clamp(-r, r);
+        let correction =
+            (old + cal.fill_adaptation_gain * (delay - cal.fill_landing_delay)).clamp(-r, r);
+        self.fill_adaptation[i] = correction;
+        self.adapted = Some(FillAdaptation {
+            element: on,
+            landing_delay: delay,
+            correction,
+            at_limit: correction.abs() >= r && r > 0.0,
+        });
+    }
+
     /// The input speed the speed controller acts on: measured plus look-ahead.
     fn predicted_speed(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
         fb.input_speed + cal.slip_control_look_ahead * tr.input_acceleration
@@ -660,7 +755,7 @@ impl ShiftControl {
     /// `phase_time`) starts inside it. Comparing the step's midpoint keeps the count of pulse
     /// steps exact: a 35 ms pulse is 35 steps of 1 ms.
     fn fill_current(tr: &Transition, cal: &ShiftCalibration, h: f64) -> f64 {
-        if tr.phase_time - 0.5 * h < cal.fill_pulse_time {
+        if tr.phase_time - 0.5 * h < tr.pulse_time {
             cal.fill_pulse_current
         } else {
             cal.fill_hold_current
@@ -670,9 +765,9 @@ impl ShiftControl {
     /// Whether the fill of element `n` is over after this step: the pulse has ended and either
     /// the chamber pressure shows the piston resting on the plates or the fill-hold time is up.
     fn fill_done(tr: &Transition, fb: &Feedback, n: usize, cal: &ShiftCalibration, h: f64) -> bool {
-        let after_pulse = tr.phase_time - 0.5 * h - h >= cal.fill_pulse_time;
+        let after_pulse = tr.phase_time - 0.5 * h - h >= tr.pulse_time;
         let detected = after_pulse && fb.chamber_pressure[n] >= cal.fill_detection_pressure;
-        let timed_out = tr.phase_time + 0.5 * h >= cal.fill_pulse_time + cal.fill_hold_time;
+        let timed_out = tr.phase_time + 0.5 * h >= tr.pulse_time + cal.fill_hold_time;
         detected || timed_out
     }
 
@@ -713,11 +808,21 @@ impl ShiftControl {
                 // The off-going pressure falls to just above what it must hold over the whole
                 // fill time: it still holds through the capacity a fill pulse may overshoot
                 // with (a detected fill ends the phase earlier; the torque phase releases it).
-                let fill_time = cal.fill_pulse_time + cal.fill_hold_time;
+                let fill_time = tr.pulse_time + cal.fill_hold_time;
                 self.currents[n] = Self::fill_current(tr, cal, h);
                 let off_target =
                     Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
                 self.currents[o] = ramp(tr.start_current[o], off_target, tr.phase_time, fill_time);
+                // The fill adaptation times the landing (the chamber pressure rising from its
+                // stroke level); the torque phase waits for the pressure that shows capacity.
+                let after_pulse = tr.phase_time - 0.5 * h - h >= tr.pulse_time;
+                if tr.learns
+                    && tr.landing_delay.is_none()
+                    && after_pulse
+                    && Self::landed(tr, fb, n, cal)
+                {
+                    tr.landing_delay = Some(tr.time - tr.pulse_time);
+                }
                 if Self::fill_done(tr, fb, n, cal, h) {
                     Self::next_phase(tr, Phase::Torque, &self.currents);
                 }
@@ -910,15 +1015,10 @@ impl ShiftControl {
                 // the shortest the fill can be: the engine may run up as soon as it is filled.
                 self.currents[n] = Self::fill_current(tr, cal, h);
                 let ready = Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
-                self.currents[o] = ramp(
-                    tr.start_current[o],
-                    ready,
-                    tr.phase_time,
-                    cal.fill_pulse_time,
-                );
+                self.currents[o] = ramp(tr.start_current[o], ready, tr.phase_time, tr.pulse_time);
                 // The oncoming element is not needed before the input is synchronous: the
                 // inertia phase starts with the end of the pulse, the fill completing during it.
-                let pulse_over = tr.phase_time + 0.5 * h >= cal.fill_pulse_time;
+                let pulse_over = tr.phase_time + 0.5 * h >= tr.pulse_time;
                 if pulse_over || Self::fill_done(tr, fb, n, cal, h) {
                     tr.filled = Self::fill_done(tr, fb, n, cal, h);
                     Self::next_phase(tr, Phase::Inertia, &self.currents);
@@ -928,7 +1028,7 @@ impl ShiftControl {
                 if fb.locked[o]
                     && !fb.locked[n]
                     && !tr.broke_away
-                    && tr.time - cal.fill_pulse_time < cal.inertia_phase_timeout =>
+                    && tr.time - tr.pulse_time < cal.inertia_phase_timeout =>
             {
                 // Breakaway: the off-going element, filled with a margin above its load, still
                 // holds. Its capacity falls at `downshift_torque_rate` of output torque until
@@ -938,7 +1038,7 @@ impl ShiftControl {
                 // (Bounded: the breakaway holds the phase time at zero, so it ends by the
                 // timeout counted from the end of the pulse.)
                 let r_from = Self::ratio_of(fb, tr.from);
-                let since = (tr.time - cal.fill_pulse_time).max(0.0);
+                let since = (tr.time - tr.pulse_time).max(0.0);
                 let u =
                     t_ref * (1.0 + cal.torque_margin) - cal.downshift_torque_rate / r_from * since;
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
@@ -1152,7 +1252,7 @@ impl ShiftControl {
     ) -> bool {
         let wanted = tr.to.elements();
         let had = tr.from.elements();
-        let fill_time = cal.fill_pulse_time + cal.fill_hold_time;
+        let fill_time = tr.pulse_time + cal.fill_hold_time;
         for e in Element::ALL {
             let i = e.index();
             let bit = 1 << i;
@@ -1231,6 +1331,9 @@ mod tests {
             pull_torque: 120.0,
             inertia_feedforward: 0.0,
             inertia_feedforward_downshift: 0.0,
+            fill_adaptation_gain: 0.0,
+            fill_landing_delay: 0.03,
+            fill_adaptation_range: 0.01,
         }
     }
 
@@ -1280,9 +1383,91 @@ mod tests {
             last_input_speed: 0.0,
             input_acceleration: 0.0,
             last_demand: last,
+            pulse_time: 0.035,
+            learns: false,
+            landing_delay: None,
             start_current: [0.0; 5],
             initial_current: [0.0; 5],
         }
+    }
+
+    #[test]
+    fn fill_adaptation_moves_by_the_gain_times_the_landing_error_within_its_range() {
+        let cal = ShiftCalibration {
+            fill_adaptation_gain: 0.05,
+            fill_landing_delay: 0.04,
+            fill_adaptation_range: 0.002,
+            ..calibration()
+        };
+        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+        let mut tr = kickdown(0.0);
+        tr.learns = true;
+        // Landed 60 ms after the pulse, 20 ms late: the pulse lengthens by 0.05 x 20 ms = 1 ms.
+        tr.landing_delay = Some(0.06);
+        control.learn_fill(&tr, &cal);
+        let b2 = Element::B2.index();
+        assert!((control.fill_adaptation[b2] - 0.001).abs() < 1e-12);
+        assert!(!control.adapted.unwrap().at_limit);
+        // Again: 2 ms, the range; once more, still 2 ms, and the update says so.
+        control.learn_fill(&tr, &cal);
+        assert!((control.fill_adaptation[b2] - 0.002).abs() < 1e-12);
+        control.learn_fill(&tr, &cal);
+        assert!((control.fill_adaptation[b2] - 0.002).abs() < 1e-12);
+        assert!(control.adapted.unwrap().at_limit);
+        // An early landing (1 ms after the pulse) shortens it: 0.05 x 39 ms = 1.95 ms.
+        tr.landing_delay = Some(0.001);
+        control.learn_fill(&tr, &cal);
+        assert!((control.fill_adaptation[b2] - 0.00005).abs() < 1e-12);
+        // A shift that did not start drained teaches nothing, nor one with the gain at 0.
+        tr.learns = false;
+        control.learn_fill(&tr, &cal);
+        assert!((control.fill_adaptation[b2] - 0.00005).abs() < 1e-12);
+        // The other elements are untouched.
+        let others: f64 = (0..5)
+            .filter(|&i| i != b2)
+            .map(|i| control.fill_adaptation[i])
+            .sum();
+        assert_eq!(others, 0.0);
+    }
+
+    #[test]
+    fn the_next_shift_fills_with_the_learned_pulse_only_from_drained() {
+        let cal = ShiftCalibration {
+            fill_adaptation_gain: 0.05,
+            ..calibration()
+        };
+        let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+        control.fill_adaptation[Element::C3.index()] = 0.004;
+        // 2 -> 3 fills C3 (power-on: oncoming-controlled) with 35 + 4 ms.
+        control.start(
+            Gear::Forward(3),
+            &feedback(&maps, &factors, 0.0, 214.0),
+            &cal,
+        );
+        let tr = control.transition.as_ref().unwrap();
+        assert_eq!(tr.oncoming, Some(Element::C3));
+        assert!((tr.pulse_time - 0.039).abs() < 1e-12);
+        assert!(tr.learns);
+        // With oil left in its lines (0.5 bar) the fill still uses the correction but does not
+        // measure the fill volume.
+        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+        control.fill_adaptation[Element::C3.index()] = 0.004;
+        control.start(
+            Gear::Forward(3),
+            &feedback(&maps, &factors, 0.5e5, 214.0),
+            &cal,
+        );
+        assert!(!control.transition.as_ref().unwrap().learns);
+        // A corrupt correction beyond the range is used only up to the range (10 ms).
+        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+        control.fill_adaptation[Element::C3.index()] = 1.0;
+        control.start(
+            Gear::Forward(3),
+            &feedback(&maps, &factors, 0.0, 214.0),
+            &cal,
+        );
+        assert!((control.transition.as_ref().unwrap().pulse_time - 0.045).abs() < 1e-12);
     }
 
     #[test]

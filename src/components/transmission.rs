@@ -417,6 +417,27 @@ impl Transmission {
             }),
             vehicle_acceleration,
         });
+        if let Some(a) = self.control.adapted {
+            let name = a.element.name();
+            let ms = |s: f64| s * 1e3;
+            if a.at_limit {
+                log_warning!(
+                    log,
+                    "t = {t_end:.4} s: {name} landed {:.1} ms after its fill pulse (aim {:.1} ms); its fill adaptation is at its limit, {:+.2} ms (the fill adaptation range): its fill volume differs from the calibration by more than the adaptation corrects; recalibrate the fill pulse time",
+                    ms(a.landing_delay),
+                    ms(self.calibration.fill_landing_delay),
+                    ms(a.correction)
+                );
+            } else {
+                log_event!(
+                    log,
+                    "t = {t_end:.4} s: {name} landed {:.1} ms after its fill pulse (aim {:.1} ms); fill adaptation {:+.2} ms",
+                    ms(a.landing_delay),
+                    ms(self.calibration.fill_landing_delay),
+                    ms(a.correction)
+                );
+            }
+        }
         if let Some((from, to, duration)) = self.control.finished {
             self.monitor.finish();
             let q = self.monitor.last;

@@ -97,6 +97,9 @@ macro_rules! read_shift_settings {
                 downshift_sync_time: values.real(s::DOWNSHIFT_SYNC_TIME),
                 inertia_feedforward: values.real(s::INERTIA_FEEDFORWARD),
                 inertia_feedforward_downshift: values.real(s::INERTIA_FEEDFORWARD_DOWNSHIFT),
+                fill_adaptation_gain: values.real(s::FILL_ADAPTATION_GAIN),
+                fill_landing_delay: values.real(s::FILL_LANDING_DELAY),
+                fill_adaptation_range: values.real(s::FILL_ADAPTATION_RANGE),
             };
             calibration.validate(prefix)?;
             Ok(ShiftSettings {
@@ -142,5 +145,27 @@ macro_rules! write_shift_quality {
         values.set_real(v::LAST_SHIFT_FLARE, q.flare);
         values.set_real(v::LAST_SHIFT_ENERGY, q.energy);
         values.set_integer(v::SHIFT_COUNT, monitor.count);
+    }};
+}
+
+/// `write_fill_adaptation!(values, path::to::vars, &transmission.control)`: writes each
+/// element's learned fill-pulse correction (`C1.fillAdaptation` … under the models' prefix).
+#[macro_export]
+macro_rules! write_fill_adaptation {
+    ($values:expr, $($m:ident)::+, $control:expr) => {{
+        use $($m)::+ as v;
+        let values: &mut $crate::variables::Values = $values;
+        let control: &$crate::components::shift_control::ShiftControl = $control;
+        // In the order of `Element::ALL`.
+        let vars = [
+            v::c1::FILL_ADAPTATION,
+            v::c2::FILL_ADAPTATION,
+            v::c3::FILL_ADAPTATION,
+            v::b1::FILL_ADAPTATION,
+            v::b2::FILL_ADAPTATION,
+        ];
+        for (var, x) in vars.iter().zip(control.fill_adaptation) {
+            values.set_real(*var, x);
+        }
     }};
 }

@@ -138,6 +138,7 @@ impl Gearbox {
             values.set_integer(ev.state, tr.element_state(&self.state, i));
         }
         crate::write_shift_quality!(values, vars, &tr.monitor);
+        crate::write_fill_adaptation!(values, vars, &tr.control);
         values.set_real(vars::LAST_SHIFT_PEAK_JERK, tr.monitor.last.peak_jerk);
         values.set_real(
             vars::INTERNAL_INPUT_SPEED,

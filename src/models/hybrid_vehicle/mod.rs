@@ -663,6 +663,7 @@ impl HybridVehicle {
         );
         values.set_boolean(vars::TIE_UP, tr.tie_up);
         crate::write_shift_quality!(values, vars, &tr.monitor);
+        crate::write_fill_adaptation!(values, vars::gearbox, &tr.control);
         values.set_real(vars::LAST_SHIFT_PEAK_JERK, tr.monitor.last.vehicle_jerk);
         values.set_real(vars::LAST_SHIFT_VDV, tr.monitor.last.vdv);
         values.set_boolean(
