@@ -267,6 +267,10 @@ struct Transition {
     /// (after the pulse's end; `fill_hold_time` when the piston had not landed by then).
     learns: bool,
     landing_delay: Option<f64>,
+    /// Whether this shift records its oncoming element's fill curve (it started drained), and
+    /// the curve so far: (time since the start of the pulse [s], chamber pressure [Pa]).
+    recording: bool,
+    curve: Vec<[f64; 2]>,
     /// Currents at the start of the current phase (ramps start from there).
     start_current: [f64; 5],
     /// Currents when the transition began (releases ramp down from there).
@@ -310,7 +314,14 @@ pub struct ShiftControl {
     pub fill_adaptation: [f64; 5],
     /// Set for one step when a shift has updated an element's fill adaptation.
     pub adapted: Option<FillAdaptation>,
+    /// Each element's chamber pressure along its last fill pulse from drained, (time since the
+    /// pulse began [s], pressure [Pa]): how long the pulse takes to put in the oil that a given
+    /// pressure shows (see `residual_time`).
+    fill_curves: [Vec<[f64; 2]>; 5],
 }
+
+/// Most points a recorded fill curve keeps (1 ms steps: a pulse of up to 0.5 s).
+const FILL_CURVE_POINTS: usize = 500;
 
 /// One update of the fill adaptation, for the log.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -357,6 +368,36 @@ fn ramp(from: f64, to: f64, t: f64, duration: f64) -> f64 {
     } else {
         from + (to - from) * t / duration
     }
+}
+
+/// Time [s] a fill pulse from drained took to bring the chamber to `pressure`, along its
+/// recorded `curve` (0 without one; the whole curve if it never got there: the piston is then
+/// stroked already). Below the pressure that moves the piston, the chamber pressure stands for
+/// the oil in the lines whether they fill or drain, so this is the part of the pulse the oil
+/// already there has made unnecessary.
+fn residual_time(curve: &[[f64; 2]], pressure: f64) -> f64 {
+    let reached = match curve.iter().position(|&[_, p]| p >= pressure) {
+        None => return curve.last().map_or(0.0, |&[t, _]| t),
+        Some(0) => return 0.0,
+        Some(k) => {
+            let ([t0, p0], [t1, p1]) = (curve[k - 1], curve[k]);
+            t0 + (t1 - t0) * (pressure - p0) / (p1 - p0)
+        }
+    };
+    // The pulse's flow builds up over the valve's lag at the start of every pulse, the drained
+    // one and the next: the oil the pulse put in by `reached` took that long less at full flow.
+    // The lag is where the steepest part of the curve below `pressure` extrapolates to zero.
+    let lag = curve
+        .windows(2)
+        .filter(|w| w[1][1] <= pressure && w[1][0] > w[0][0])
+        .map(|w| {
+            let slope = (w[1][1] - w[0][1]) / (w[1][0] - w[0][0]);
+            (slope, w[1][0] - w[1][1] / slope)
+        })
+        .filter(|&(slope, _)| slope > 0.0)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map_or(0.0, |(_, lag)| lag.max(0.0));
+    (reached - lag).max(0.0)
 }
 
 /// The target trajectory's shape: a smooth step from 0 to 1 over x in [0, 1], with zero slope
@@ -452,6 +493,13 @@ impl ShiftControl {
         if !self.fill_adaptation.iter().all(|x| x.is_finite()) {
             return Err("shift control: a fill adaptation in the state is not finite".into());
         }
+        for curve in &self.fill_curves {
+            if curve.len() > FILL_CURVE_POINTS || !curve.iter().flatten().all(|x| x.is_finite()) {
+                return Err(format!(
+                    "shift control: a fill curve in the state has more than {FILL_CURVE_POINTS} points or a value that is not finite"
+                ));
+            }
+        }
         if let Some((a, b, _)) = self.finished {
             gears.extend([a, b]);
         }
@@ -478,6 +526,7 @@ impl ShiftControl {
             step_phase: Phase::None,
             fill_adaptation: [0.0; 5],
             adapted: None,
+            fill_curves: Default::default(),
         };
         s.currents = s.steady_currents(gear, cal);
         s
@@ -531,6 +580,13 @@ impl ShiftControl {
         tr.input_acceleration += (a - tr.input_acceleration) * (h / (h + ACCELERATION_FILTER));
         tr.last_input_speed = fb.input_speed;
         self.step_phase = tr.phase;
+        if let Some(on) = tr.oncoming.filter(|_| tr.recording) {
+            // The pressure at the start of this step, while the step lies in the pulse.
+            let t = tr.time - h;
+            if tr.phase == Phase::Fill && t < tr.pulse_time && tr.curve.len() < FILL_CURVE_POINTS {
+                tr.curve.push([t, fb.chamber_pressure[on.index()]]);
+            }
+        }
         let done = match tr.kind {
             Kind::Upshift => self.upshift(&mut tr, fb, cal, h),
             Kind::OffgoingControlled => self.downshift(&mut tr, fb, cal, h),
@@ -549,6 +605,9 @@ impl ShiftControl {
         }
         if done {
             self.learn_fill(&tr, cal);
+            if let Some(on) = tr.oncoming.filter(|_| tr.recording && tr.curve.len() >= 2) {
+                self.fill_curves[on.index()] = std::mem::take(&mut tr.curve);
+            }
             self.engaged = tr.to;
             self.currents = self.steady_currents(tr.to, cal);
             self.torque_reduction_request = 0.0;
@@ -599,8 +658,16 @@ impl ShiftControl {
             let r = cal.fill_adaptation_range;
             self.fill_adaptation[e.index()].clamp(-r, r)
         });
-        let learns = cal.fill_adaptation_gain > 0.0
-            && adapted.is_some_and(|e| fb.chamber_pressure[e.index()] < DRAINED_PRESSURE);
+        let drained = adapted.is_some_and(|e| fb.chamber_pressure[e.index()] < DRAINED_PRESSURE);
+        let learns = cal.fill_adaptation_gain > 0.0 && drained;
+        // Oil left in the element (released not long ago, its lines still part full) needs no
+        // pulse: the pulse is shorter by the time a fill from drained took to reach the
+        // pressure it shows. Filled with the whole pulse, an element released 1 s before
+        // overfilled and gripped on the pulse's pressure (Gearbox rig, 2 -> 3 one second after
+        // a 3 -> 2 at 100 N·m: 81759 N·m/s against 2557 N·m/s from drained).
+        let residual = adapted.filter(|_| !drained).map_or(0.0, |e| {
+            residual_time(&self.fill_curves[e.index()], fb.chamber_pressure[e.index()])
+        });
         self.transition = Some(Transition {
             kind,
             from,
@@ -620,9 +687,11 @@ impl ShiftControl {
             input_acceleration: 0.0,
             last_demand: fb.drive_torque.abs().max(cal.min_reference_torque)
                 * (1.0 + cal.torque_margin),
-            pulse_time: (cal.fill_pulse_time + correction).max(0.0),
+            pulse_time: (cal.fill_pulse_time + correction - residual).max(0.0),
             learns,
             landing_delay: None,
+            recording: drained,
+            curve: Vec::new(),
             start_current: self.currents,
             initial_current: self.currents,
         });
@@ -1386,6 +1455,8 @@ mod tests {
             pulse_time: 0.035,
             learns: false,
             landing_delay: None,
+            recording: false,
+            curve: Vec::new(),
             start_current: [0.0; 5],
             initial_current: [0.0; 5],
         }
@@ -1468,6 +1539,47 @@ mod tests {
             &cal,
         );
         assert!((control.transition.as_ref().unwrap().pulse_time - 0.045).abs() < 1e-12);
+    }
+
+    #[test]
+    fn residual_oil_shortens_the_pulse_by_the_time_a_drained_fill_took_to_put_it_in() {
+        // A drained fill whose valve lags 2 ms, then 1 bar per 10 ms (0.1 bar/ms), sampled at
+        // 1 ms: p = 0 up to 2 ms, then 1e4 Pa/ms.
+        let curve: Vec<[f64; 2]> = (0..=30)
+            .map(|k| {
+                let t = k as f64 * 1e-3;
+                [t, 1e7 * (t - 0.002).max(0.0)]
+            })
+            .collect();
+        // 0.5 bar was reached at 7 ms; at full flow it is 5 ms of pulse, which is what the next
+        // pulse may leave out (its valve lags the same 2 ms).
+        assert!((residual_time(&curve, 0.5e5) - 0.005).abs() < 1e-12);
+        // Between samples: linear.
+        assert!((residual_time(&curve, 0.55e5) - 0.0055).abs() < 1e-12);
+        // Beyond the curve (the piston is stroked already): the whole recorded pulse.
+        assert!((residual_time(&curve, 9e5) - 0.030).abs() < 1e-12);
+        // No curve yet, or no oil: nothing.
+        assert_eq!(residual_time(&[], 0.5e5), 0.0);
+        assert_eq!(residual_time(&curve, 0.0), 0.0);
+    }
+
+    #[test]
+    fn a_restored_state_with_a_corrupt_fill_memory_is_refused() {
+        let cal = calibration();
+        let good = ShiftControl::new(Gear::Forward(2), &cal);
+        assert!(good.check_restored().is_ok());
+        let mut bad = good.clone();
+        bad.fill_adaptation[2] = f64::NAN;
+        assert!(bad
+            .check_restored()
+            .unwrap_err()
+            .contains("fill adaptation"));
+        let mut bad = good.clone();
+        bad.fill_curves[1] = vec![[0.0, f64::INFINITY]];
+        assert!(bad.check_restored().unwrap_err().contains("fill curve"));
+        let mut bad = good;
+        bad.fill_curves[0] = vec![[0.0, 0.0]; FILL_CURVE_POINTS + 1];
+        assert!(bad.check_restored().unwrap_err().contains("fill curve"));
     }
 
     #[test]

@@ -17,6 +17,13 @@ Bounds:
   the default pulse's first upshift here 3863) - an adaptation that did not converge, or moved
   the wrong way, stays at or above the first;
 * with the gain at 0 nothing is learned.
+
+Oil left in a released element: a 2 -> 3 one second after the 3 -> 2 (engine at 100 N m from
+2000 rpm, adaptation off) finds C3 at 0.75 bar, its lines still part full. Its pulse is shorter
+by the time the drained fill took to put that oil in (from the fill curve the first 2 -> 3
+recorded). Bound: that second upshift's peak output-torque rate is at most 1.5 x the first's,
+from drained (measured 2373 against 3708 N m/s; with the whole pulse it overfilled and gripped
+on the pulse's pressure: 81759 N m/s, 22 x).
 """
 
 from __future__ import annotations
@@ -35,18 +42,19 @@ T0 = 0.3  # s, first shift
 H = 0.001
 
 
-def shift_pairs(make, values: dict) -> list[dict]:
+def shift_pairs(make, values: dict, pairs: int = PAIRS, spacing: float = SPACING,
+                te: float = 60.0, rpm: float = 1300.0) -> list[dict]:
     """Figures of each shift: its peak output-torque rate, fill time and C3's correction after."""
-    dt = start_drivetrain(make, 2, 1300 * math.pi / 30, Je=0.35, Te=60.0, Jv=25.0,
+    dt = start_drivetrain(make, 2, rpm * math.pi / 30, Je=0.35, Te=te, Jv=25.0,
                           road=(15.0, 0, 0), values=values, name="fill-adaptation")
     schedule = {}
-    for i in range(2 * PAIRS):
-        schedule[round((T0 + i * SPACING) / H)] = {"gearDemand": 3 if i % 2 == 0 else 2}
-    dt.run(T0 + 2 * PAIRS * SPACING, schedule)
+    for i in range(2 * pairs):
+        schedule[round((T0 + i * spacing) / H)] = {"gearDemand": 3 if i % 2 == 0 else 2}
+    dt.run(T0 + 2 * pairs * spacing, schedule)
     r = dt.result()
     shifts = []
-    for i in range(2 * PAIRS):
-        k = round((T0 + (i + 1) * SPACING) / H) - 1
+    for i in range(2 * pairs):
+        k = round((T0 + (i + 1) * spacing) / H) - 1
         shifts.append({
             "up": i % 2 == 0,
             "jerk": float(r["lastShiftPeakJerk"][k]),
@@ -80,3 +88,13 @@ def test_no_adaptation_with_the_gain_at_zero(make_gearbox):
     ups = [s for s in shifts if s["up"]]
     # Unlearned, every upshift runs the whole fill-hold time (0.03 + 0.08 s).
     assert all(s["fill"] >= 0.109 for s in ups), [s["fill"] for s in ups]
+
+
+def test_oil_left_in_a_released_element_shortens_its_next_pulse(make_gearbox):
+    shifts = shift_pairs(make_gearbox, {"shift.fillAdaptationGain": 0.0}, pairs=2, spacing=1.0,
+                         te=100.0, rpm=2000.0)
+    first, second = shifts[0], shifts[2]
+    print(f"2->3 from drained: {first['jerk']:.0f} N m/s; 1 s after the 3->2: {second['jerk']:.0f} N m/s")
+    assert first["up"] and second["up"]
+    assert all(s["locks"] == 1 for s in shifts)
+    assert second["jerk"] <= 1.5 * first["jerk"]
