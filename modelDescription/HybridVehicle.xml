@@ -1849,6 +1849,10 @@
     <ScalarVariable name="gearbox.B2.fillAdaptation" valueReference="494" description="Fill adaptation of B2: the learned correction of its fill pulse, added to gearbox.shift.fillPulseTime when it is the oncoming element of a shift (0 until a shift has measured its fill)" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- 495 -->
+    <ScalarVariable name="gearbox.shift.inertiaPhaseEaseTime" valueReference="495" description="Upshifts and coast downshifts (oncoming-controlled): time over which the inertia phase's target trajectory eases its acceleration in and out (its acceleration averaged over this time, so that the inertia torque the oncoming element passes to the output starts and ends without a step in its rate, which rang the driveline; the trajectory lasts this much longer; 0: the plain smooth step) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="0.5" start="0.04"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

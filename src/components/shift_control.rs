@@ -121,6 +121,9 @@ pub struct ShiftCalibration {
     pub inertia_feedforward: f64,
     /// Power-on downshifts and coast upshifts: the same for the off-going element [kg·m²].
     pub inertia_feedforward_downshift: f64,
+    /// Upshifts and coast downshifts: time over which the target trajectory's acceleration
+    /// eases in and out [s] (0: the plain smooth step; see `eased_step`).
+    pub inertia_phase_ease_time: f64,
     /// Fill adaptation: change of an element's learned pulse correction per second of error
     /// in its landing delay (0: no adaptation) [s/s].
     pub fill_adaptation_gain: f64,
@@ -358,6 +361,16 @@ const FLARE_GUARD_GAIN: f64 = 20.0;
 /// it back (3 ms on that 2 → 1).
 const HANDOVER_EASE_TIME: f64 = 0.02;
 
+/// Upshifts and coast downshifts: time in which the target moves on `sync_speed_tolerance` past
+/// synchronous once the trajectory is over and the element has not locked [s]. Moved within
+/// another trajectory time (0.45 s for a large step), it was too slow for a synchronous speed
+/// that moves itself: WLTC, power-on 2 -> 3 at 1389 s with the engine torque rising from 45 to
+/// 80 N·m while the vehicle accelerated, the input hovered 0.1–1.5 rad/s above synchronous and
+/// locked only after 1.003 s (with `shift.inertiaPhaseEaseTime` 0.04 s; 0.67 s without). Over
+/// 0.15 s: 0.69 s; the shift map 386 -> 383 of 480 (0.1 s: 383, 0.2 s: 385), the WLTC's longest
+/// transition 0.85 s and every one locking once.
+const PAST_END_TIME: f64 = 0.15;
+
 /// Shortest torque phase of an upshift [s]: the valve and piston lag the command by some
 /// 20–30 ms, and a handover quicker than about twice that no longer follows its ramp.
 const MIN_TORQUE_PHASE_TIME: f64 = 0.05;
@@ -405,6 +418,36 @@ fn residual_time(curve: &[[f64; 2]], pressure: f64) -> f64 {
 fn smooth_step(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
+}
+
+/// The smooth step over `duration` with its acceleration averaged over the last `ease` seconds,
+/// at time `t`: (position from 0 to 1, slope relative to the plain smooth step's steepest, 1.5 /
+/// `duration`). The plain smooth step's acceleration rises and falls linearly from its very
+/// first and to its very last instant: a step in the rate of the inertia torque that the
+/// controlling element passes to the output, i.e. a step in the vehicle's jerk, which rang the
+/// driveline at about 26 Hz through the inertia phase (coast 2 → 1 at half load from 1900 rpm:
+/// 18.1 m/s³; eased over 0.04 s, 15.2). Averaged, it ramps in over `ease`, and the whole lasts
+/// `duration + ease`. With S(u) = u³ − u⁴/2 the smooth step's integral, the position is
+/// (S(t/T) − S((t − ease)/T))·T/ease.
+fn eased_step(t: f64, duration: f64, ease: f64) -> (f64, f64) {
+    if ease <= 0.0 {
+        let x = t / duration;
+        return (smooth_step(x), smooth_step_rate(x));
+    }
+    let integral = |u: f64| {
+        if u <= 0.0 {
+            0.0
+        } else if u >= 1.0 {
+            u - 0.5
+        } else {
+            u * u * u - 0.5 * u * u * u * u
+        }
+    };
+    let (now, eased) = (t / duration, (t - ease) / duration);
+    let pos = (integral(now) - integral(eased)) * duration / ease;
+    // d pos / dt = (smooth_step(now) − smooth_step(eased)) / ease.
+    let rate = (smooth_step(now) - smooth_step(eased)) / ease * duration / 1.5;
+    (pos.clamp(0.0, 1.0), rate)
 }
 
 /// The smooth step's slope relative to its steepest (at x = 1/2): 0 at both ends, 1 halfway.
@@ -736,10 +779,11 @@ impl ShiftControl {
     }
 
     /// Inertia torque [N·m] of the target trajectory, a smooth step of `speed_step` over
-    /// `duration`, at the fraction `x` of it: the feedforward's `inertia` times the trajectory's
-    /// acceleration, Δω / T · 6x(1 − x) (1.5 Δω / T at its steepest point, 0 at both ends).
-    fn inertia_torque(inertia: f64, speed_step: f64, duration: f64, x: f64) -> f64 {
-        inertia * 1.5 * speed_step.abs() / duration * smooth_step_rate(x)
+    /// `duration` whose slope is `rate` of its steepest: the feedforward's `inertia` times the
+    /// trajectory's acceleration, 1.5 Δω / T · rate (for the plain smooth step at the fraction
+    /// x of it, rate = 4x(1 − x): Δω / T · 6x(1 − x), 0 at both ends).
+    fn inertia_torque(inertia: f64, speed_step: f64, duration: f64, rate: f64) -> f64 {
+        inertia * 1.5 * speed_step.abs() / duration * rate
     }
 
     /// Duration of an upshift's (or coast downshift's) torque phase [s]: the output torque
@@ -942,7 +986,11 @@ impl ShiftControl {
                 // The input speed follows the smooth step from the old to the new synchronous
                 // speed; `dir` turns the error into "the oncoming element must transmit more".
                 let (w_from, w_to) = Self::synchronous(fb, tr);
-                let x = tr.phase_time / Self::trajectory_time(fb, tr, cal);
+                let duration = Self::trajectory_time(fb, tr, cal);
+                let ease = cal.inertia_phase_ease_time;
+                let (pos, rate) = eased_step(tr.phase_time, duration, ease);
+                // Where the trajectory stands relative to its end (1 at the end).
+                let x = (tr.phase_time - ease) / duration;
                 let dir = if tr.from.number() < tr.to.number() {
                     1.0
                 } else {
@@ -951,10 +999,10 @@ impl ShiftControl {
                 // The trajectory ends at synchronous with zero slope (a soft lock). Should the
                 // input still be off when it is over (a rising engine torque is a ramp the PI
                 // follows with a lag), the target moves on `sync_speed_tolerance` past
-                // synchronous within another trajectory time, so that the slip goes
-                // through zero and the element locks.
-                let past_end = (x - 1.0).clamp(0.0, 1.0);
-                let target = w_from + (w_to - w_from) * smooth_step(x)
+                // synchronous within `PAST_END_TIME`, so that the slip goes through zero and
+                // the element locks.
+                let past_end = ((x - 1.0) * duration / PAST_END_TIME).clamp(0.0, 1.0);
+                let target = w_from + (w_to - w_from) * pos
                     - dir * cal.sync_speed_tolerance * smooth_step(past_end);
                 let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
                 // A power-on upshift asks the engine for a torque reduction (the spec's fraction
@@ -977,22 +1025,18 @@ impl ShiftControl {
                 } else {
                     0.0
                 };
-                let carried = load * (1.0 + cal.torque_margin * (1.0 - smooth_step(x))) - reduction;
+                let carried = load * (1.0 + cal.torque_margin * (1.0 - pos)) - reduction;
                 // The inertia torque J·dω/dt of the target trajectory (its acceleration is
                 // 1.5 Δω / T at the steepest point): the oncoming element decelerates the input
                 // in an upshift and pulls it up in a coast downshift, whatever the load.
-                let inertia_torque = Self::inertia_torque(
-                    cal.inertia_feedforward,
-                    w_to - w_from,
-                    Self::trajectory_time(fb, tr, cal),
-                    x,
-                );
+                let inertia_torque =
+                    Self::inertia_torque(cal.inertia_feedforward, w_to - w_from, duration, rate);
                 // The load-scaled margin is the older estimate of the same torque: the
                 // feedforward takes the larger of the two (their sum over-drove the loaded
                 // power-on upshifts, which the margin alone was tuned for; the inertia term
                 // alone left the light loads, where the margin is small, to the controller).
-                let margin = cal.inertia_phase_margin * t_ref * smooth_step_rate(x);
-                let base = carried + reduction * smooth_step_rate(x) + inertia_torque.max(margin);
+                let margin = cal.inertia_phase_margin * t_ref * rate;
+                let base = carried + reduction * rate + inertia_torque.max(margin);
                 let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
                 // Once the trajectory is over, an integral that an undershoot drove negative
                 // would hold the input off synchronous: the controller starts again from the
@@ -1145,7 +1189,7 @@ impl ShiftControl {
                     cal.inertia_feedforward_downshift,
                     w_end - w_from,
                     cal.inertia_phase_time,
-                    x,
+                    smooth_step_rate(x),
                 );
                 let base = t_ref
                     * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x))
@@ -1400,6 +1444,7 @@ mod tests {
             pull_torque: 120.0,
             inertia_feedforward: 0.0,
             inertia_feedforward_downshift: 0.0,
+            inertia_phase_ease_time: 0.0,
             fill_adaptation_gain: 0.0,
             fill_landing_delay: 0.03,
             fill_adaptation_range: 0.01,
@@ -1723,25 +1768,40 @@ mod tests {
 
     #[test]
     fn inertia_feedforward_is_the_inertia_times_the_trajectory_acceleration() {
-        // The trajectory w(t) = Δω · smooth_step(t / T), differentiated numerically: the
-        // feedforward must be J·dw/dt all along it (and 0 at both ends).
+        // The trajectory w(t) = Δω · position(t), plain and eased over 40 ms, differentiated
+        // numerically: the feedforward must be J·dw/dt all along it (and 0 at both ends).
         let (j, dw, duration) = (0.2, -75.0, 0.32);
-        let w = |t: f64| dw * smooth_step(t / duration);
-        for k in 0..=10 {
-            let t = duration * f64::from(k) / 10.0;
-            let d = 1e-6;
-            let rate = (w((t + d).min(duration)) - w((t - d).max(0.0))) / (2.0 * d);
-            let expected = j * rate.abs();
-            let got = ShiftControl::inertia_torque(j, dw, duration, t / duration);
+        for ease in [0.0, 0.04] {
+            let w = |t: f64| dw * eased_step(t, duration, ease).0;
+            let end = duration + ease;
+            for k in 0..=20 {
+                let t = end * f64::from(k) / 20.0;
+                let d = 1e-6;
+                let rate = (w((t + d).min(end)) - w((t - d).max(0.0))) / (2.0 * d);
+                let expected = j * rate.abs();
+                let got =
+                    ShiftControl::inertia_torque(j, dw, duration, eased_step(t, duration, ease).1);
+                assert!(
+                    (got - expected).abs() < 1e-3 * (1.0 + expected),
+                    "ease {ease}, {k}: {got} vs {expected}"
+                );
+            }
+            assert_eq!(eased_step(0.0, duration, ease), (0.0, 0.0));
+            let (pos, rate) = eased_step(end, duration, ease);
             assert!(
-                (got - expected).abs() < 1e-3 * (1.0 + expected),
-                "{k}: {got} vs {expected}"
+                (pos - 1.0).abs() < 1e-12 && rate.abs() < 1e-12,
+                "{pos} {rate}"
             );
         }
         // Its peak, 1.5 Δω / T · J: 70.3 N·m.
-        let peak = ShiftControl::inertia_torque(j, dw, duration, 0.5);
+        let peak = ShiftControl::inertia_torque(j, dw, duration, 1.0);
         assert!((peak - j * 1.5 * 75.0 / 0.32).abs() < 1e-9, "{peak}");
-        assert_eq!(ShiftControl::inertia_torque(0.0, dw, duration, 0.5), 0.0);
+        assert_eq!(ShiftControl::inertia_torque(0.0, dw, duration, 1.0), 0.0);
+        // Eased, the acceleration ramps in: its rate of rise at the start is finite (the plain
+        // step's jumps to 6 Δω / T² at once), and it reaches the plain step's only after the ease.
+        let (_, early) = eased_step(0.001, duration, 0.04);
+        let (_, plain) = eased_step(0.001, duration, 0.0);
+        assert!(early < 0.05 * plain, "{early} vs {plain}");
     }
 
     #[test]

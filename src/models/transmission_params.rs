@@ -97,6 +97,7 @@ macro_rules! read_shift_settings {
                 downshift_sync_time: values.real(s::DOWNSHIFT_SYNC_TIME),
                 inertia_feedforward: values.real(s::INERTIA_FEEDFORWARD),
                 inertia_feedforward_downshift: values.real(s::INERTIA_FEEDFORWARD_DOWNSHIFT),
+                inertia_phase_ease_time: values.real(s::INERTIA_PHASE_EASE_TIME),
                 fill_adaptation_gain: values.real(s::FILL_ADAPTATION_GAIN),
                 fill_landing_delay: values.real(s::FILL_LANDING_DELAY),
                 fill_adaptation_range: values.real(s::FILL_ADAPTATION_RANGE),

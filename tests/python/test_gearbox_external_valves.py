@@ -38,8 +38,9 @@ CONTROL_OUTPUTS = {"shiftActive", "shiftPhase", "shiftCount", "torqueReductionRe
 
 
 def is_control_output(name: str) -> bool:
-    """The shift monitor's figures (lastShift*) and the control's own outputs."""
-    return name in CONTROL_OUTPUTS or name.startswith("lastShift")
+    """The shift monitor's figures (lastShift*) and the control's own outputs (among them its
+    fill adaptation, which only the built-in control learns)."""
+    return name in CONTROL_OUTPUTS or name.startswith("lastShift") or name.endswith(".fillAdaptation")
 
 
 @pytest.fixture(scope="module")
