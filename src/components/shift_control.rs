@@ -1553,37 +1553,28 @@ mod tests {
             ..calibration()
         };
         let (maps, factors) = (maps(), [[1.0; 5]; 7]);
-        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
-        control.fill_adaptation[Element::C3.index()] = 0.004;
-        // 2 -> 3 fills C3 (power-on: oncoming-controlled) with 35 + 4 ms.
-        control.start(
-            Gear::Forward(3),
-            &feedback(&maps, &factors, 0.0, 214.0),
-            &cal,
-        );
-        let tr = control.transition.as_ref().unwrap();
+        // A 2 -> 3 (power-on: oncoming-controlled, C3 oncoming) with C3's learned correction
+        // and chamber pressure as given, no fill curve recorded yet.
+        let start = |correction: f64, pressure: f64| {
+            let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+            control.fill_adaptation[Element::C3.index()] = correction;
+            control.start(
+                Gear::Forward(3),
+                &feedback(&maps, &factors, pressure, 214.0),
+                &cal,
+            );
+            control.transition.unwrap()
+        };
+        // Drained: 35 + 4 ms, and the shift measures the fill.
+        let tr = start(0.004, 0.0);
         assert_eq!(tr.oncoming, Some(Element::C3));
         assert!((tr.pulse_time - 0.039).abs() < 1e-12);
         assert!(tr.learns);
         // With oil left in its lines (0.5 bar) the fill still uses the correction but does not
         // measure the fill volume.
-        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
-        control.fill_adaptation[Element::C3.index()] = 0.004;
-        control.start(
-            Gear::Forward(3),
-            &feedback(&maps, &factors, 0.5e5, 214.0),
-            &cal,
-        );
-        assert!(!control.transition.as_ref().unwrap().learns);
+        assert!(!start(0.004, 0.5e5).learns);
         // A corrupt correction beyond the range is used only up to the range (10 ms).
-        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
-        control.fill_adaptation[Element::C3.index()] = 1.0;
-        control.start(
-            Gear::Forward(3),
-            &feedback(&maps, &factors, 0.0, 214.0),
-            &cal,
-        );
-        assert!((control.transition.as_ref().unwrap().pulse_time - 0.045).abs() < 1e-12);
+        assert!((start(1.0, 0.0).pulse_time - 0.045).abs() < 1e-12);
     }
 
     #[test]
