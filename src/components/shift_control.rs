@@ -263,7 +263,7 @@ struct Transition {
     /// from which its rate limit starts.
     last_demand: f64,
     /// Length of this shift's fill pulse [s]: `fill_pulse_time` plus the oncoming element's
-    /// learned correction.
+    /// learned correction, less what the oil still in it makes unnecessary (`residual_time`).
     pulse_time: f64,
     /// Fill adaptation: whether this shift measures the oncoming element's fill (it started
     /// drained, and the shift is a one-element swap), and the landing delay measured [s]
