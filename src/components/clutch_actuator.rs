@@ -95,6 +95,17 @@ impl ActuatorParams {
         (self.spring_preload + self.spring_rate * s + self.plate_force(v)) / a
     }
 
+    /// Static pressure at the action point [Pa]: the piston rests on the plates without force.
+    pub fn action_pressure(&self) -> f64 {
+        self.static_pressure(self.v_action())
+    }
+
+    /// Half-width of seal friction's hysteresis band in pressure, F_f/A [Pa]: a piston at rest
+    /// stays where it is while the pressure lies within this of its static balance.
+    pub fn friction_pressure(&self) -> f64 {
+        self.seal_friction / self.piston_area
+    }
+
     /// Volume whose static pressure is `p` (the inverse of `static_pressure`), for a piston at
     /// rest in balance.
     pub fn steady_volume(&self, p: f64) -> f64 {
@@ -279,6 +290,41 @@ mod tests {
                 (p.static_pressure(v) - bar * 1e5).abs() < 1e-6 * 1e5,
                 "{bar} bar"
             );
+        }
+    }
+
+    /// The premise of the gearbox's kiss point: a piston that has landed on the plates stays
+    /// on them at a pressure inside seal friction's band below the action point, the seals
+    /// holding all but about (1 − share)·F_f of the force on the plates, and backs off below the
+    /// band by the spring's travel for the pressure beyond it.
+    #[test]
+    fn a_landed_piston_stays_on_the_plates_within_the_friction_band() {
+        let p = params();
+        let band = p.friction_pressure();
+        for share in [0.5, 0.9, 1.12] {
+            let mut a = Actuator::steady(&p, 1.36e5);
+            assert!(a.stroke(&p) > p.action_point_stroke);
+            // (Backing off, the oil flows out against a falling pressure difference: a time
+            // constant of A²/(G·d0) = 2.8 s.)
+            for _ in 0..40_000 {
+                a.step(&p, p.action_pressure() - share * band, 1e-3);
+            }
+            let gap = p.action_point_stroke - a.stroke(&p);
+            let force = a.plate_force(&p);
+            if share < 1.0 {
+                // (The spring takes its share of the plates' compression.)
+                let stiffness = p.plate_stiffness / (p.plate_stiffness + p.spring_rate);
+                let wanted = (1.0 - share) * p.seal_friction * stiffness;
+                assert!((force - wanted).abs() < 1e-4, "share {share}: {force} N");
+                assert!(gap <= 0.0, "share {share}: {gap} m off the plates");
+            } else {
+                let wanted = (share - 1.0) * band * p.piston_area / p.spring_rate;
+                assert!(
+                    (gap - wanted).abs() < 1e-9,
+                    "share {share}: {gap} m, not {wanted}"
+                );
+                assert_eq!(force, 0.0);
+            }
         }
     }
 

@@ -182,15 +182,51 @@ enum Kind {
 pub struct CapacityMap {
     current: Vec<f64>,
     capacity: Vec<f64>,
+    /// The action point: the largest current without capacity, to `CURRENT_RESOLUTION`.
+    action: f64,
+    /// The kiss point (see `kiss_current`).
+    kiss: f64,
+}
+
+/// Resolution of the action point's and the kiss point's currents [A]. The map's samples are
+/// 1/200 of the largest current apart, which on the default valves is 0.1 bar, as wide as the
+/// seal friction's band.
+const CURRENT_RESOLUTION: f64 = 1e-10;
+
+/// The last x in [lo, hi] (to `CURRENT_RESOLUTION`) where the non-decreasing `reached(x)` does
+/// not hold yet (`hi` if it never does), with `reached(lo)` false.
+pub fn last_before(mut lo: f64, mut hi: f64, reached: impl Fn(f64) -> bool) -> f64 {
+    if !reached(hi) {
+        return hi;
+    }
+    while hi - lo > CURRENT_RESOLUTION {
+        let mid = 0.5 * (lo + hi);
+        if reached(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    lo
 }
 
 impl CapacityMap {
-    /// `capacity_at(current)` must be non-decreasing on [0, max_current].
-    pub fn new(max_current: f64, capacity_at: impl Fn(f64) -> f64) -> Self {
+    /// `capacity_at(current)` must be non-decreasing on [0, max_current]. `kiss` is the
+    /// current the element waits at, ready to carry torque (at most the action point's).
+    pub fn new(max_current: f64, capacity_at: impl Fn(f64) -> f64, kiss: f64) -> Self {
         let n = 200;
         let current: Vec<f64> = (0..=n).map(|k| max_current * k as f64 / n as f64).collect();
-        let capacity = current.iter().map(|&i| capacity_at(i)).collect();
-        CapacityMap { current, capacity }
+        let capacity: Vec<f64> = current.iter().map(|&i| capacity_at(i)).collect();
+        let k = capacity.partition_point(|&c| c <= 0.0);
+        let lo = current[k.saturating_sub(1)];
+        let hi = current.get(k).copied().unwrap_or(lo);
+        let action = last_before(lo, hi, |i| capacity_at(i) > 0.0);
+        CapacityMap {
+            current,
+            capacity,
+            action,
+            kiss: kiss.clamp(0.0, action),
+        }
     }
 
     /// Smallest current giving at least `capacity` (the largest current if none does).
@@ -203,7 +239,13 @@ impl CapacityMap {
             return *self.current.last().unwrap();
         }
         let (c0, c1) = (self.capacity[k - 1], self.capacity[k]);
-        let (i0, i1) = (self.current[k - 1], self.current[k]);
+        // The capacity rises from the action point, not from the sample below it.
+        let i0 = if c0 <= 0.0 {
+            self.action
+        } else {
+            self.current[k - 1]
+        };
+        let i1 = self.current[k];
         if c1 > c0 {
             i0 + (i1 - i0) * (capacity - c0) / (c1 - c0)
         } else {
@@ -211,11 +253,15 @@ impl CapacityMap {
         }
     }
 
-    /// Largest sampled current that still gives no capacity: the piston rests at the action
-    /// point (plates touching, no force), ready to carry torque within a valve time constant.
+    /// The current an element waits at, ready to carry torque: its piston rests on the plates
+    /// without force, so the capacity follows the current within a valve time constant.
     pub fn kiss_current(&self) -> f64 {
-        let k = self.capacity.partition_point(|&c| c <= 0.0);
-        self.current[k.saturating_sub(1)]
+        self.kiss
+    }
+
+    /// The largest current without capacity.
+    pub fn action_current(&self) -> f64 {
+        self.action
     }
 
     pub fn full_capacity(&self) -> f64 {
@@ -1453,7 +1499,7 @@ mod tests {
 
     /// Capacity 0 up to 0.15 A (the kiss point), then 1000 N·m/A.
     fn maps() -> [CapacityMap; 5] {
-        std::array::from_fn(|_| CapacityMap::new(1.0, |i| 1000.0 * (i - 0.15).max(0.0)))
+        std::array::from_fn(|_| CapacityMap::new(1.0, |i| 1000.0 * (i - 0.15).max(0.0), 0.15))
     }
 
     const RATIOS: [f64; 7] = [3.53, 2.14, 1.48, 1.16, 0.87, 0.68, -3.09];
@@ -1997,11 +2043,16 @@ mod tests {
     }
 
     #[test]
-    fn kiss_current_is_the_last_current_without_capacity() {
-        let m = &maps()[0];
-        assert!((m.kiss_current() - 0.15).abs() <= 1.0 / 200.0 + 1e-12);
+    fn the_action_point_is_found_between_the_samples_and_bounds_the_kiss_point() {
+        // Capacity from 0.1523 A: between the samples at 0.150 and 0.155.
+        let m = CapacityMap::new(1.0, |i| 1000.0 * (i - 0.1523).max(0.0), 0.2);
+        assert!((m.action_current() - 0.1523).abs() <= 2e-6);
+        assert_eq!(m.kiss_current(), m.action_current());
         assert_eq!(m.current_for(0.0), 0.0);
-        assert!(m.current_for(1.0) > m.kiss_current());
+        // The capacity rises from the action point: 1 N·m needs 1 mA more.
+        assert!((m.current_for(1.0) - 0.1533).abs() < 1e-4);
+        let m = CapacityMap::new(1.0, |i| 1000.0 * (i - 0.1523).max(0.0), 0.15);
+        assert_eq!(m.kiss_current(), 0.15);
     }
 
     /// Runs the fill of a 1 → 2 upshift (oncoming B1) with the chamber pressure `pressure(k)`

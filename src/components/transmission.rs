@@ -6,7 +6,7 @@
 //! [`Transmission::after_network_step`] reads the network's answer.
 
 use super::lepelletier::{Element, Gear, GearTrain, GearTrainParams};
-use super::shift_control::{CapacityMap, Feedback, ShiftCalibration, ShiftControl};
+use super::shift_control::{last_before, CapacityMap, Feedback, ShiftCalibration, ShiftControl};
 use super::shift_monitor::{Sample, ShiftMonitor};
 use super::wet_clutch::{WetClutch, WetClutchParams};
 use crate::mechanics::{FrictionMode, Network, NetworkState, Node, StepResult};
@@ -55,14 +55,40 @@ pub struct Transmission {
     last_gear: i32,
 }
 
+/// Where in the seal friction's band below the action point an element waits: at the action
+/// pressure less this share of F_f/A. A piston coming from the plates stays on them there (the
+/// seals hold it against the return spring), pressing them with at most (1 − share)·F_f
+/// (0.04 N·m of capacity on the default elements), so the capacity follows the current within
+/// a valve time constant. (1 % of the band, 84 Pa on the default elements, keeps it inside.)
+///
+/// Below the band the piston backs off. The kiss point used to be the capacity map's sample
+/// below the action point, 1.12 of the band on the default elements: the piston crept off the
+/// plates (towards 0.12 mm, with a time constant of 2.8 s), and at the start of a kickdown's
+/// handover its re-landing took some 20 ms of flow-limited stroke, after which the capacity
+/// came all at once (power-on 4 -> 3 at 3/4 load: 12.4 m/s³, now 5.5). Nearer the action
+/// point the waiting element presses the plates harder: light kickdowns lock twice, and the
+/// little capacity left can catch the input as it creeps up to synchronous, so that the
+/// element locks before any handover (Gearbox rig, kickdown 4 -> 3 at 150 N·m: still at a
+/// share of 0.95). Shift map (default vehicle; share → shifts meeting every target):
+/// 0.46 → 382, 0.69 → 391, 0.81 → 399, 0.9 → 399, 0.95 → 400, 0.99 → 400; the sample below
+/// the action point 384.
+const KISS_FRICTION_SHARE: f64 = 0.99;
+
 /// Each element's steady current → capacity characteristic up to the hold current (the
-/// pressure control never asks for more).
+/// pressure control never asks for more), with its kiss point.
 fn capacity_maps(elements: &[WetClutchParams; 5], hold_current: f64) -> [CapacityMap; 5] {
     std::array::from_fn(|i| {
         let e = &elements[i];
-        CapacityMap::new(hold_current, |current| {
-            WetClutch::steady(e, current).capacity(e)
-        })
+        let a = &e.actuator;
+        let kiss_pressure = a.action_pressure() - KISS_FRICTION_SHARE * a.friction_pressure();
+        let kiss = last_before(0.0, hold_current, |current| {
+            WetClutch::steady(e, current).applied_pressure() >= kiss_pressure
+        });
+        CapacityMap::new(
+            hold_current,
+            |current| WetClutch::steady(e, current).capacity(e),
+            kiss,
+        )
     })
 }
 
@@ -457,5 +483,61 @@ impl Transmission {
             self.last_gear = gear;
         }
         friction
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::components::clutch_actuator::ActuatorParams;
+    use crate::components::table::Table1D;
+    use crate::components::valve::ValveParams;
+    use crate::components::wet_clutch::PlatePack;
+
+    fn element(seal_friction: f64) -> WetClutchParams {
+        WetClutchParams {
+            valve: ValveParams {
+                characteristic: Table1D::new(vec![0.0, 0.1, 1.0], vec![0.0, 0.0, 17.5e5], "valve")
+                    .unwrap(),
+                time_constant: 0.005,
+            },
+            actuator: ActuatorParams {
+                flow_conductance: 2.5e-10,
+                clearance_volume: 5e-6,
+                piston_area: 5.93e-3,
+                action_point_stroke: 1.5e-3,
+                max_stroke: 3e-3,
+                spring_preload: 500.0,
+                spring_rate: 5e4,
+                plate_stiffness: 2e7,
+                damping: 2e3,
+                seal_friction,
+            },
+            plates: PlatePack {
+                surfaces: 8.0,
+                radius: 0.08,
+                friction_coefficient: 0.12,
+                static_ratio: 1.2,
+            },
+        }
+    }
+
+    #[test]
+    fn elements_wait_inside_the_friction_band_below_the_action_point() {
+        for friction in [50.0, 20.0, 0.0] {
+            let e = element(friction);
+            let maps = capacity_maps(&std::array::from_fn(|_| e.clone()), 1.0);
+            let pressure = |i: f64| WetClutch::steady(&e, i).applied_pressure();
+            let (a, band) = (&e.actuator, e.actuator.friction_pressure());
+            let kiss = pressure(maps[0].kiss_current());
+            let wanted = a.action_pressure() - KISS_FRICTION_SHARE * band;
+            assert!(
+                (kiss - wanted).abs() < 5.0,
+                "{friction} N: {kiss} Pa, not {wanted}"
+            );
+            let action = maps[0].action_current();
+            assert!((pressure(action) - a.action_pressure()).abs() < 5.0);
+            assert!(WetClutch::steady(&e, action + 2e-6).capacity(&e) > 0.0);
+        }
     }
 }
