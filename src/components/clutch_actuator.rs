@@ -263,9 +263,10 @@ impl Actuator {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
+    /// The default gearbox element's actuator (also the gearbox tests' element).
     pub fn params() -> ActuatorParams {
         ActuatorParams {
             flow_conductance: 2.5e-10,

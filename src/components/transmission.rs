@@ -489,7 +489,7 @@ impl Transmission {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::components::clutch_actuator::ActuatorParams;
+    use crate::components::clutch_actuator::{self as actuator, ActuatorParams};
     use crate::components::table::Table1D;
     use crate::components::valve::ValveParams;
     use crate::components::wet_clutch::PlatePack;
@@ -502,16 +502,8 @@ mod tests {
                 time_constant: 0.005,
             },
             actuator: ActuatorParams {
-                flow_conductance: 2.5e-10,
-                clearance_volume: 5e-6,
-                piston_area: 5.93e-3,
-                action_point_stroke: 1.5e-3,
-                max_stroke: 3e-3,
-                spring_preload: 500.0,
-                spring_rate: 5e4,
-                plate_stiffness: 2e7,
-                damping: 2e3,
                 seal_friction,
+                ..actuator::tests::params()
             },
             plates: PlatePack {
                 surfaces: 8.0,
