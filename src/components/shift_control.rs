@@ -1319,7 +1319,21 @@ impl ShiftControl {
                     let y = eased_ramp(tr.phase_time, ramp_time, ease);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, t_ref * y);
                     let e = d * (Self::predicted_speed(fb, tr, cal) - w_end);
-                    let ff = t_ref * (1.0 - y);
+                    // A coast upshift's input reaches synchronous still decelerating, the
+                    // off-going element carrying the load less the input's inertia torque (coast
+                    // 1 -> 2 at 3/4 load: 39 of 105 N·m): its share starts from what it carried
+                    // (the last demand) and moves to the load as the oncoming share rises, so
+                    // that it does not step to the whole load when the handover starts (at 3/4
+                    // load, medium speed: 35.7 -> 21.2 m/s³; at full load 54.8 -> 31.7). In
+                    // kickdowns the same moved four shifts each way on the map: they keep the
+                    // plain share.
+                    let carried = if d < 0.0 {
+                        let last = tr.last_demand.clamp(0.0, t_ref);
+                        last + (t_ref - last) * y
+                    } else {
+                        t_ref
+                    };
+                    let ff = carried * (1.0 - y);
                     let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
                     self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
                 } else {
@@ -1780,6 +1794,28 @@ mod tests {
             c.currents
         );
         assert_eq!(c.currents[Element::B1.index()], 0.0);
+    }
+
+    #[test]
+    fn a_coast_upshifts_handover_starts_the_off_going_share_from_its_last_demand() {
+        // Coast 1 -> 2 (off-going B2, oncoming B1), the input held at the offset below the new
+        // synchronous speed (no speed error): in the handover's first step B2 carries about
+        // the 40 N·m it carried at the end of the inertia phase, not the 100 N·m load.
+        let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+        let mut fb = feedback(&maps, &factors, 1e5, 214.0 - cal.sync_slip_offset);
+        fb.drive_torque = -100.0;
+        let mut tr = kickdown(40.0);
+        (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
+        (tr.offgoing, tr.oncoming) = (Some(Element::B2), Some(Element::B1));
+        (tr.phase, tr.phase_time, tr.power_on) = (Phase::Torque, 1e-3, false);
+        let mut c = ShiftControl::new(Gear::Forward(1), &cal);
+        c.downshift(&mut tr, &fb, &cal, 1e-3);
+        let b2 = c.currents[Element::B2.index()];
+        let map = &maps[Element::B2.index()];
+        assert!(
+            b2 > map.current_for(39.0) && b2 < map.current_for(42.0),
+            "{b2} A"
+        );
     }
 
     #[test]
