@@ -12,6 +12,7 @@ pub mod mesh_loss;
 pub mod motor_generator;
 pub mod shift_control;
 pub mod shift_monitor;
+pub mod speed_trajectory;
 pub mod table;
 pub mod transmission;
 pub mod tyre;

@@ -13,8 +13,9 @@
 //!   carry in the new gear (plus a margin) while the off-going capacity falls by the same share
 //!   of the load, the output torque moving at `torque_phase_rate`; *inertia phase* — the
 //!   oncoming capacity is set by a PI controller so that the measured input speed tracks a
-//!   target trajectory, a smooth step (zero slope at both ends) from the old to the new
-//!   synchronous speed over `inertia_phase_time`, longer for a large step (up to
+//!   target trajectory (`speed_trajectory`: a trapezoidal acceleration, eased at its corners,
+//!   starting from where the input is) from the old to the new synchronous speed over
+//!   `inertia_phase_time`, longer for a large step (up to
 //!   `inertia_phase_time_max`, within `inertia_phase_acceleration`); in power-on upshifts a
 //!   torque reduction is asked of the engine; it ends when the oncoming element locks; *end* —
 //!   the oncoming pressure ramps to the hold level.
@@ -51,6 +52,7 @@
 //! controlling element carries it from the phase's start rather than the PI building it up.
 
 use super::lepelletier::{Element, Gear};
+use super::speed_trajectory;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -122,7 +124,7 @@ pub struct ShiftCalibration {
     /// Power-on downshifts and coast upshifts: the same for the off-going element [kg·m²].
     pub inertia_feedforward_downshift: f64,
     /// Upshifts and coast downshifts: time over which the target trajectory's acceleration
-    /// eases in and out [s] (0: the plain smooth step; see `eased_step`).
+    /// eases in and out [s] (0: the plain trapezoid; see `speed_trajectory::eased`).
     pub inertia_phase_ease_time: f64,
     /// Fill adaptation: change of an element's learned pulse correction per second of error
     /// in its landing delay (0: no adaptation) [s/s].
@@ -282,6 +284,12 @@ struct Transition {
     /// Time since the transition began.
     time: f64,
     reference_torque: f64,
+    /// |Input torque| when the shift began [N·m]: the reference torque without its floor
+    /// (`min_reference_torque`). What a coast downshift's oncoming element takes over.
+    measured_torque: f64,
+    /// Oncoming-controlled inertia phases: the input's (predicted) speed less the old
+    /// synchronous speed at the start of the phase [rad/s], from which the target starts.
+    trajectory_offset: Option<f64>,
     /// The engine drove the gearbox when the shift began.
     power_on: bool,
     /// The oncoming element's fill has been detected (power-on downshifts, whose fill may
@@ -466,35 +474,8 @@ fn smooth_step(x: f64) -> f64 {
     x * x * (3.0 - 2.0 * x)
 }
 
-/// The smooth step over `duration` with its acceleration averaged over the last `ease` seconds,
-/// at time `t`: (position from 0 to 1, slope relative to the plain smooth step's steepest, 1.5 /
-/// `duration`). The plain smooth step's acceleration rises and falls linearly from its very
-/// first and to its very last instant: a step in the rate of the inertia torque that the
-/// controlling element passes to the output, i.e. a step in the vehicle's jerk, which rang the
-/// driveline at about 26 Hz through the inertia phase (coast 2 → 1 at half load from 1900 rpm:
-/// 18.1 m/s³; eased over 0.04 s, 15.2). Averaged, it ramps in over `ease`, and the whole lasts
-/// `duration + ease`. With S(u) = u³ − u⁴/2 the smooth step's integral, the position is
-/// (S(t/T) − S((t − ease)/T))·T/ease.
-fn eased_step(t: f64, duration: f64, ease: f64) -> (f64, f64) {
-    if ease <= 0.0 {
-        let x = t / duration;
-        return (smooth_step(x), smooth_step_rate(x));
-    }
-    let integral = |u: f64| {
-        if u <= 0.0 {
-            0.0
-        } else if u >= 1.0 {
-            u - 0.5
-        } else {
-            u * u * u - 0.5 * u * u * u * u
-        }
-    };
-    let (now, eased) = (t / duration, (t - ease) / duration);
-    let pos = (integral(now) - integral(eased)) * duration / ease;
-    // d pos / dt = (smooth_step(now) − smooth_step(eased)) / ease.
-    let rate = (smooth_step(now) - smooth_step(eased)) / ease * duration / 1.5;
-    (pos.clamp(0.0, 1.0), rate)
-}
+/// The smooth step's peak slope over its mean (its steepest is 1.5 Δω / T).
+const SMOOTH_STEP_PEAK_RATIO: f64 = 1.5;
 
 /// The smooth step's slope relative to its steepest (at x = 1/2): 0 at both ends, 1 halfway.
 fn smooth_step_rate(x: f64) -> f64 {
@@ -571,6 +552,8 @@ impl ShiftControl {
                 t.last_input_speed,
                 t.input_acceleration,
                 t.last_demand,
+                t.measured_torque,
+                t.trajectory_offset.unwrap_or(0.0),
             ];
             if !numbers.iter().all(|x| x.is_finite()) {
                 return Err(
@@ -767,6 +750,8 @@ impl ShiftControl {
             phase_time: 0.0,
             time: 0.0,
             reference_torque: fb.drive_torque.abs().max(cal.min_reference_torque),
+            measured_torque: fb.drive_torque.abs(),
+            trajectory_offset: None,
             power_on,
             filled: false,
             broke_away: false,
@@ -809,27 +794,28 @@ impl ShiftControl {
     }
 
     /// Duration of the inertia phase's trajectory in an oncoming-controlled shift [s]: long
-    /// enough that the input's acceleration stays within `inertia_phase_acceleration` at the
-    /// smooth step's steepest point (1.5 Δω / T), within [`inertia_phase_time`,
+    /// enough that the input's acceleration stays within `inertia_phase_acceleration` on the
+    /// trapezoid's flat (`PEAK_RATIO` Δω / T), within [`inertia_phase_time`,
     /// `inertia_phase_time_max`]. The inertia torque the oncoming element passes to the output
     /// is J·dω/dt: with one duration for every speed step, a large step (1 → 2 at high speed,
     /// 134 rad/s) peaked at 4 times the acceleration of a small one, and its rise and fall set
     /// the shift's jerk (power-on 1 → 2 at full load from 4000 rpm: 87 m/s³).
     fn trajectory_time(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
         let (w_from, w_to) = Self::synchronous(fb, tr);
-        let needed = 1.5 * (w_to - w_from).abs() / cal.inertia_phase_acceleration;
+        let needed =
+            speed_trajectory::PEAK_RATIO * (w_to - w_from).abs() / cal.inertia_phase_acceleration;
         // (min, then max: a longest time below the shortest leaves the shortest.)
         needed
             .min(cal.inertia_phase_time_max)
             .max(cal.inertia_phase_time)
     }
 
-    /// Inertia torque [N·m] of the target trajectory, a smooth step of `speed_step` over
-    /// `duration` whose slope is `rate` of its steepest: the feedforward's `inertia` times the
-    /// trajectory's acceleration, 1.5 Δω / T · rate (for the plain smooth step at the fraction
-    /// x of it, rate = 4x(1 − x): Δω / T · 6x(1 − x), 0 at both ends).
-    fn inertia_torque(inertia: f64, speed_step: f64, duration: f64, rate: f64) -> f64 {
-        inertia * 1.5 * speed_step.abs() / duration * rate
+    /// Inertia torque [N·m] of a target trajectory of `speed_step` over `duration` whose
+    /// acceleration peaks at `peak` Δω / T (1.5 for the smooth step, `PEAK_RATIO` for the
+    /// upshifts' trapezoid) and is now `rate` of its peak: the feedforward's `inertia` times the
+    /// trajectory's acceleration.
+    fn inertia_torque(inertia: f64, peak: f64, speed_step: f64, duration: f64, rate: f64) -> f64 {
+        inertia * peak * speed_step.abs() / duration * rate
     }
 
     /// Duration of an upshift's (or coast downshift's) torque phase [s]: the output torque
@@ -842,6 +828,21 @@ impl ShiftControl {
         (step / cal.torque_phase_rate)
             .max(MIN_TORQUE_PHASE_TIME)
             .min(cal.torque_phase_time)
+    }
+
+    /// The load [N·m] an upshift-kind shift's oncoming element takes over in the torque phase:
+    /// the reference torque, or in a coast downshift the input torque measured at the start.
+    /// There the floor of the reference torque (`min_reference_torque`, all of it excess at zero
+    /// load) left the oncoming element 36 N·m against a drag of some 3 N·m at the end of the
+    /// handover: it pulled the input up at once, and the speed controller cut the capacity back
+    /// within 12 ms (the default vehicle's zero-load 3 -> 2 and 4 -> 2 downshifts: 10.4 to
+    /// 12.5 m/s³; with the measured load and the trajectory's offset, 7.5 to 9.7).
+    fn oncoming_load(tr: &Transition) -> f64 {
+        if tr.from.number() > tr.to.number() {
+            tr.measured_torque
+        } else {
+            tr.reference_torque
+        }
     }
 
     /// Off-going-controlled shifts: whether the waiting oncoming element's piston has landed on
@@ -996,7 +997,7 @@ impl ShiftControl {
                 // at 3/4 load from 1600 rpm: 22.4 m/s3.)
                 let tp = Self::torque_phase_time(fb, tr, cal);
                 let y = (tr.phase_time / tp).min(1.0);
-                let carried = t_ref * (1.0 + cal.torque_margin);
+                let carried = Self::oncoming_load(tr) * (1.0 + cal.torque_margin);
                 // A power-off upshift (the input torque within `power_on_threshold` of zero)
                 // has no load to hand over: the oncoming element waits at its kiss point while
                 // the off-going one lets go, and the inertia phase's feedforward brings in the
@@ -1029,12 +1030,13 @@ impl ShiftControl {
             }
             Phase::Inertia => {
                 self.currents[o] = 0.0;
-                // The input speed follows the smooth step from the old to the new synchronous
-                // speed; `dir` turns the error into "the oncoming element must transmit more".
+                // The input speed follows the eased trapezoid (`speed_trajectory`) from the old to
+                // the new synchronous speed; `dir` turns the error into "the oncoming element
+                // must transmit more".
                 let (w_from, w_to) = Self::synchronous(fb, tr);
                 let duration = Self::trajectory_time(fb, tr, cal);
                 let ease = cal.inertia_phase_ease_time;
-                let (pos, rate) = eased_step(tr.phase_time, duration, ease);
+                let (pos, rate) = speed_trajectory::eased(tr.phase_time, duration, ease);
                 // Where the trajectory stands relative to its end (1 at the end).
                 let x = (tr.phase_time - ease) / duration;
                 let dir = if tr.from.number() < tr.to.number() {
@@ -1048,7 +1050,17 @@ impl ShiftControl {
                 // synchronous within `PAST_END_TIME`, so that the slip goes through zero and
                 // the element locks.
                 let past_end = ((x - 1.0) * duration / PAST_END_TIME).clamp(0.0, 1.0);
-                let target = w_from + (w_to - w_from) * pos
+                // The target starts where the input is and fades that offset out along the
+                // trajectory. From the old synchronous speed, it met an input that the torque
+                // phase had left a little off it (a coast downshift's open elements drag it
+                // along): the controller first pulled the capacity back to the offset, then the
+                // trajectory's rise brought it back, a torque swing of some 30 N·m within 20 ms
+                // that rang the driveline (coast 3 -> 2 at 3/4 load, high speed, measured on the
+                // smooth step: 11.9 -> 9.9 m/s³).
+                let offset = *tr
+                    .trajectory_offset
+                    .get_or_insert(Self::predicted_speed(fb, tr, cal) - w_from);
+                let target = w_from + (w_to - w_from) * pos + offset * (1.0 - pos)
                     - dir * cal.sync_speed_tolerance * smooth_step(past_end);
                 let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
                 // A power-on upshift asks the engine for a torque reduction (the spec's fraction
@@ -1066,17 +1078,36 @@ impl ShiftControl {
                 // start of the phase and rang the driveline), nothing in a power-off upshift,
                 // where the drag helps. It starts from the torque phase's margin, which fades
                 // along the trajectory rather than stepping off.
-                let load = if (tr.power_on && dir > 0.0) || dir < 0.0 {
+                let load = if dir < 0.0 {
+                    Self::oncoming_load(tr)
+                } else if tr.power_on {
                     t_ref
                 } else {
                     0.0
                 };
-                let carried = load * (1.0 + cal.torque_margin * (1.0 - pos)) - reduction;
+                // In an upshift the margin grows back once the trajectory is over without a lock
+                // (along `past_end`): an input lagging its trajectory crawled to synchronous with
+                // the oncoming capacity hardly above the load and locked without a margin, so the
+                // DMF's torque swing at the lock or a moving load (an HCU regenerating) slipped it
+                // again within 1–3 ms (WLTC: 2 of 135 transitions locked twice). In coast
+                // downshifts the same cost four shifts of the map (5 → 3 at high speed, by up to
+                // 1.1 m/s³).
+                let regrow = if dir > 0.0 {
+                    smooth_step(past_end)
+                } else {
+                    0.0
+                };
+                let carried = load * (1.0 + cal.torque_margin * (1.0 - pos + regrow)) - reduction;
                 // The inertia torque J·dω/dt of the target trajectory (its acceleration is
-                // 1.5 Δω / T at the steepest point): the oncoming element decelerates the input
+                // `PEAK_RATIO` Δω / T on the flat): the oncoming element decelerates the input
                 // in an upshift and pulls it up in a coast downshift, whatever the load.
-                let inertia_torque =
-                    Self::inertia_torque(cal.inertia_feedforward, w_to - w_from, duration, rate);
+                let inertia_torque = Self::inertia_torque(
+                    cal.inertia_feedforward,
+                    speed_trajectory::PEAK_RATIO,
+                    w_to - w_from,
+                    duration,
+                    rate,
+                );
                 // The load-scaled margin is the older estimate of the same torque: the
                 // feedforward takes the larger of the two (their sum over-drove the loaded
                 // power-on upshifts, which the margin alone was tuned for; the inertia term
@@ -1233,6 +1264,7 @@ impl ShiftControl {
                 // not need.
                 let inertia_torque = Self::inertia_torque(
                     cal.inertia_feedforward_downshift,
+                    SMOOTH_STEP_PEAK_RATIO,
                     w_end - w_from,
                     cal.inertia_phase_time,
                     smooth_step_rate(x),
@@ -1549,6 +1581,8 @@ mod tests {
             phase_time: 0.0,
             time: 0.0,
             reference_torque: 100.0,
+            measured_torque: 100.0,
+            trajectory_offset: None,
             power_on: true,
             filled: true,
             broke_away: true,
@@ -1841,39 +1875,44 @@ mod tests {
 
     #[test]
     fn inertia_feedforward_is_the_inertia_times_the_trajectory_acceleration() {
+        const PEAK: f64 = speed_trajectory::PEAK_RATIO;
         // The trajectory w(t) = Δω · position(t), plain and eased over 40 ms, differentiated
         // numerically: the feedforward must be J·dw/dt all along it (and 0 at both ends).
         let (j, dw, duration) = (0.2, -75.0, 0.32);
         for ease in [0.0, 0.04] {
-            let w = |t: f64| dw * eased_step(t, duration, ease).0;
+            let eased = |t: f64| speed_trajectory::eased(t, duration, ease);
+            let w = |t: f64| dw * eased(t).0;
             let end = duration + ease;
             for k in 0..=20 {
                 let t = end * f64::from(k) / 20.0;
                 let d = 1e-6;
                 let rate = (w((t + d).min(end)) - w((t - d).max(0.0))) / (2.0 * d);
                 let expected = j * rate.abs();
-                let got =
-                    ShiftControl::inertia_torque(j, dw, duration, eased_step(t, duration, ease).1);
+                let got = ShiftControl::inertia_torque(j, PEAK, dw, duration, eased(t).1);
                 assert!(
                     (got - expected).abs() < 1e-3 * (1.0 + expected),
                     "ease {ease}, {k}: {got} vs {expected}"
                 );
             }
-            assert_eq!(eased_step(0.0, duration, ease), (0.0, 0.0));
-            let (pos, rate) = eased_step(end, duration, ease);
+            assert_eq!(eased(0.0), (0.0, 0.0));
+            let (pos, rate) = eased(end);
             assert!(
                 (pos - 1.0).abs() < 1e-12 && rate.abs() < 1e-12,
                 "{pos} {rate}"
             );
         }
-        // Its peak, 1.5 Δω / T · J: 70.3 N·m.
-        let peak = ShiftControl::inertia_torque(j, dw, duration, 1.0);
-        assert!((peak - j * 1.5 * 75.0 / 0.32).abs() < 1e-9, "{peak}");
-        assert_eq!(ShiftControl::inertia_torque(0.0, dw, duration, 1.0), 0.0);
+        // Its peak, PEAK_RATIO Δω / T · J: 78.1 N·m.
+        let peak = ShiftControl::inertia_torque(j, PEAK, dw, duration, 1.0);
+        assert!((peak - j / 0.6 * 75.0 / 0.32).abs() < 1e-9, "{peak}");
+        assert_eq!(
+            ShiftControl::inertia_torque(0.0, PEAK, dw, duration, 1.0),
+            0.0
+        );
         // Eased, the acceleration ramps in: its rate of rise at the start is finite (the plain
-        // step's jumps to 6 Δω / T² at once), and it reaches the plain step's only after the ease.
-        let (_, early) = eased_step(0.001, duration, 0.04);
-        let (_, plain) = eased_step(0.001, duration, 0.0);
+        // trapezoid's is PEAK_RATIO / RAMP_SHARE · Δω / T² at once), and it reaches the plain
+        // one's only after the ease.
+        let (_, early) = speed_trajectory::eased(0.001, duration, 0.04);
+        let (_, plain) = speed_trajectory::eased(0.001, duration, 0.0);
         assert!(early < 0.05 * plain, "{early} vs {plain}");
     }
 
@@ -1892,25 +1931,28 @@ mod tests {
             let mut tr = upshift_2_3(Phase::Inertia);
             tr.reference_torque = 1.0;
             tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, &cal);
+            // On the trajectory, which started at the old synchronous speed.
+            tr.trajectory_offset = Some(0.0);
             fb.input_speed = 0.5 * (w_from + w_to);
             let mut c = ShiftControl::new(Gear::Forward(2), &cal);
             c.upshift(&mut tr, &fb, &cal, 1e-3);
             c.currents[Element::C3.index()]
         };
         let (without, with) = (current(0.0), current(0.2));
-        // 0.2 kg.m2 x 1.5 x 66 rad/s / 0.283 s = 70 N.m: 0.07 A more on the 1000 N.m/A map.
+        // 0.2 kg.m2 x 1.67 x 66 rad/s / 0.314 s = 70 N.m: 0.07 A more on the 1000 N.m/A map.
         assert!((with - without - 0.07).abs() < 0.005, "{without} -> {with}");
     }
 
     #[test]
     fn trajectory_lasts_the_speed_step_over_the_acceleration_limit() {
         let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
-        // Output at 100 rad/s: 2 → 3 is a step of 100 (2.14 − 1.48) = 66 rad/s, whose smooth step
-        // peaks at 350 rad/s² over 1.5 × 66 / 350 = 0.283 s.
+        // Output at 100 rad/s: 2 → 3 is a step of 100 (2.14 − 1.48) = 66 rad/s, whose trapezoid
+        // peaks at 350 rad/s² over 1.67 × 66 / 350 = 0.314 s.
         let fb = feedback(&maps, &factors, 1e5, 214.0);
         let t = ShiftControl::trajectory_time(&fb, &upshift_2_3(Phase::Inertia), &cal);
-        assert!((t - 1.5 * 66.0 / 350.0).abs() < 1e-9, "{t}");
-        // 1 → 2 (139 rad/s: 0.596 s) is cut to the longest, 0.45 s; 5 → 6 (19 rad/s: 0.081 s)
+        let peak = speed_trajectory::PEAK_RATIO;
+        assert!((t - peak * 66.0 / 350.0).abs() < 1e-9, "{t}");
+        // 1 → 2 (139 rad/s: 0.662 s) is cut to the longest, 0.45 s; 5 → 6 (19 rad/s: 0.090 s)
         // lasts the shortest, 0.25 s.
         let mut tr = upshift_2_3(Phase::Inertia);
         (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
