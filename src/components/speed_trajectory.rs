@@ -13,10 +13,10 @@
 //! period of the driveline's first mode (some 25 Hz) rounds the corners, where the jerk changes
 //! sign, so that they do not ring it.
 
-/// Share of the trajectory's duration that each of the acceleration's ramps takes. Measured on
-/// the default vehicle's shift map (the ramps' jerk against the peak's torque hole): 0.33
-/// (the smooth step's peak) 404 of 480 shifts within every target, 0.4 407, 0.45 406, 0.5
-/// (the triangle) 405.
+/// Share of the trajectory's duration that each of the acceleration's ramps takes (the ramps'
+/// jerk against the peak's torque hole). Measured on the default vehicle's shift map, shifts
+/// within every target of 480: 0.33 (the smooth step's peak) 404, 0.4 406, 0.45 406, 0.5 (the
+/// triangle) 406; 0.4 has the lowest peak of the best.
 pub const RAMP_SHARE: f64 = 0.4;
 
 /// The trajectory's peak acceleration over its mean, Δω/T: 1 / (1 − `RAMP_SHARE`).
