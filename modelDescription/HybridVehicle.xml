@@ -1590,7 +1590,7 @@
       <Integer />
     </ScalarVariable>
     <!-- 359 -->
-    <ScalarVariable name="gearbox.shift.inertiaPhaseTime" valueReference="400" description="Inertia phase: duration of the target trajectory of the input speed, a smooth step from the old to the new synchronous speed that the speed controller tracks (must be shorter than shift.inertiaPhaseTimeout) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gearbox.shift.inertiaPhaseTime" valueReference="400" description="Inertia phase: duration of the target trajectory of the input speed from the old to the new synchronous speed that the speed controller tracks (a smooth step in power-on downshifts and coast upshifts; a trapezoidal acceleration, ramps of 0.4 of the duration each, in upshifts and coast downshifts) (must be shorter than shift.inertiaPhaseTimeout) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.02" max="5.0" start="0.25"/>
     </ScalarVariable>
     <!-- 360 -->
@@ -1790,7 +1790,7 @@
       <Real unit="s" min="0.001" max="5.0" start="0.07"/>
     </ScalarVariable>
     <!-- 480 -->
-    <ScalarVariable name="gearbox.shift.inertiaPhaseAcceleration" valueReference="480" description="Upshifts and coast downshifts (oncoming-controlled): largest input acceleration of the inertia phase's target trajectory, at its steepest point (1.5 times the speed step over the duration); a larger speed step takes longer than gearbox.shift.inertiaPhaseTime, up to gearbox.shift.inertiaPhaseTimeMax, so that the inertia torque passed to the output (and the jerk of its rise and fall) does not grow with the step (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gearbox.shift.inertiaPhaseAcceleration" valueReference="480" description="Upshifts and coast downshifts (oncoming-controlled): largest input acceleration of the inertia phase's target trajectory, on the flat of its trapezoidal acceleration (1.67 times the speed step over the duration); a larger speed step takes longer than gearbox.shift.inertiaPhaseTime, up to gearbox.shift.inertiaPhaseTimeMax, so that the inertia torque passed to the output (and the jerk of its rise and fall) does not grow with the step (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" min="1.0" max="100000.0" start="350.0"/>
     </ScalarVariable>
     <!-- 481 -->
@@ -1850,8 +1850,16 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 495 -->
-    <ScalarVariable name="gearbox.shift.inertiaPhaseEaseTime" valueReference="495" description="Upshifts and coast downshifts (oncoming-controlled): time over which the inertia phase's target trajectory eases its acceleration in and out (its acceleration averaged over this time, so that the inertia torque the oncoming element passes to the output starts and ends without a step in its rate, which rang the driveline; the trajectory lasts this much longer; 0: the plain smooth step) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gearbox.shift.inertiaPhaseEaseTime" valueReference="495" description="Upshifts and coast downshifts (oncoming-controlled): time over which the inertia phase's target trajectory eases its acceleration in and out (its acceleration averaged over this time, so that the inertia torque the oncoming element passes to the output starts and ends without a step in its rate, which rang the driveline; the trajectory lasts this much longer; 0: the plain trapezoid) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.0" max="0.5" start="0.04"/>
+    </ScalarVariable>
+    <!-- 496 -->
+    <ScalarVariable name="gearbox.shift.inertiaTorqueRate" valueReference="496" description="Upshifts and coast downshifts (oncoming-controlled): largest rate of change of the inertia torque that the inertia phase's target trajectory passes to the gearbox output, estimated as gearbox.shift.inertiaFeedforward times the rate of change of the trajectory's acceleration times the new gear's ratio; a trajectory whose ramps would be steeper lasts longer (the vehicle's jerk in the inertia phase follows this rate), but never so long that it ends after gearbox.shift.shiftTimeTarget (0: no such limit) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="0.0" max="1000000.0" start="600.0"/>
+    </ScalarVariable>
+    <!-- 497 -->
+    <ScalarVariable name="gearbox.shift.shiftTimeTarget" valueReference="497" description="Upshifts and coast downshifts (oncoming-controlled): time from the demand by which a trajectory lengthened for gearbox.shift.inertiaTorqueRate must end, less gearbox.shift.inertiaPhaseEaseTime and gearbox.shift.endTime (it never shortens one that gearbox.shift.inertiaPhaseAcceleration and gearbox.shift.inertiaPhaseTime set) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="5.0" start="0.85"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -126,6 +126,14 @@ pub struct ShiftCalibration {
     /// Upshifts and coast downshifts: time over which the target trajectory's acceleration
     /// eases in and out [s] (0: the plain trapezoid; see `speed_trajectory::eased`).
     pub inertia_phase_ease_time: f64,
+    /// Upshifts and coast downshifts: largest rate of change of the inertia torque the
+    /// trajectory passes to the gearbox output, `inertia_feedforward` times the rate of change
+    /// of its acceleration times the new gear's ratio [N·m/s] (0: no limit); see
+    /// `trajectory_time`.
+    pub inertia_torque_rate: f64,
+    /// Upshifts and coast downshifts: time from the demand by which a trajectory lengthened
+    /// for `inertia_torque_rate` ends, with its ease and the end phase [s].
+    pub shift_time_target: f64,
     /// Fill adaptation: change of an element's learned pulse correction per second of error
     /// in its landing delay (0: no adaptation) [s/s].
     pub fill_adaptation_gain: f64,
@@ -796,7 +804,7 @@ impl ShiftControl {
     /// Duration of the inertia phase's trajectory in an oncoming-controlled shift [s]: long
     /// enough that the input's acceleration stays within `inertia_phase_acceleration` on the
     /// trapezoid's flat (`PEAK_RATIO` Δω / T), within [`inertia_phase_time`,
-    /// `inertia_phase_time_max`]. The inertia torque the oncoming element passes to the output
+    /// `inertia_phase_time_max`], or longer where `inertia_torque_rate` asks. The inertia torque the oncoming element passes to the output
     /// is J·dω/dt: with one duration for every speed step, a large step (1 → 2 at high speed,
     /// 134 rad/s) peaked at 4 times the acceleration of a small one, and its rise and fall set
     /// the shift's jerk (power-on 1 → 2 at full load from 4000 rpm: 87 m/s³).
@@ -804,9 +812,31 @@ impl ShiftControl {
         let (w_from, w_to) = Self::synchronous(fb, tr);
         let needed =
             speed_trajectory::PEAK_RATIO * (w_to - w_from).abs() / cal.inertia_phase_acceleration;
+        // The vehicle's jerk in the inertia phase follows the rate of change of the inertia
+        // torque at the output, J·|r_new|·dα/dt, and the trapezoid's acceleration rises at
+        // PEAK_RATIO / RAMP_SHARE · Δω / T²: a shift into a low gear (a large ratio) rang the
+        // driveline with the trajectory the acceleration limit gives (coast 2 -> 1 at zero load,
+        // low speed: 12.6 m/s³ over 0.27 s). Where the rate limit asks for a longer trajectory it
+        // gets it, but only as far as it still ends by `shift_time_target` (counted from the
+        // demand, with the ease and the end phase to follow).
+        let rate_time = if cal.inertia_torque_rate > 0.0 {
+            let q = speed_trajectory::RAMP_SHARE;
+            let rise = cal.inertia_feedforward
+                * speed_trajectory::PEAK_RATIO
+                * (w_to - w_from).abs()
+                * Self::ratio_of(fb, tr.to)
+                / (q * cal.inertia_torque_rate);
+            let started = tr.time - tr.phase_time;
+            let budget =
+                cal.shift_time_target - started - cal.inertia_phase_ease_time - cal.end_time;
+            rise.sqrt().min(budget)
+        } else {
+            0.0
+        };
         // (min, then max: a longest time below the shortest leaves the shortest.)
         needed
             .min(cal.inertia_phase_time_max)
+            .max(rate_time)
             .max(cal.inertia_phase_time)
     }
 
@@ -1537,6 +1567,8 @@ mod tests {
             inertia_feedforward: 0.0,
             inertia_feedforward_downshift: 0.0,
             inertia_phase_ease_time: 0.0,
+            inertia_torque_rate: 0.0,
+            shift_time_target: 0.85,
             fill_adaptation_gain: 0.0,
             fill_landing_delay: 0.03,
             fill_adaptation_range: 0.01,
@@ -1964,6 +1996,48 @@ mod tests {
         short.inertia_phase_time_max = 0.1;
         (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
         assert_eq!(ShiftControl::trajectory_time(&fb, &tr, &short), 0.25);
+    }
+
+    #[test]
+    fn trajectory_lengthens_for_the_inertia_torque_rate_within_the_shift_time_target() {
+        // 2 → 3 at an output speed of 100 rad/s: Δω = 66 rad/s, new ratio 1.48. With J = 0.2 and
+        // 300 N·m/s, the trapezoid's inertia torque at the output rises at
+        // J · PEAK_RATIO / RAMP_SHARE · Δω / T² · 1.48 = 300 N·m/s over
+        // T = sqrt(0.2 · 1.667 · 66 · 1.48 / (0.4 · 300)) = 0.520 s, longer than the acceleration
+        // limit's 0.314 s.
+        let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+        let fb = feedback(&maps, &factors, 1e5, 214.0);
+        let mut cal = calibration();
+        cal.inertia_feedforward = 0.2;
+        cal.inertia_torque_rate = 300.0;
+        cal.shift_time_target = 2.0;
+        let mut tr = upshift_2_3(Phase::Inertia);
+        let (w_from, w_to) = ShiftControl::synchronous(&fb, &tr);
+        let dw = (w_to - w_from).abs();
+        let ratio = ShiftControl::ratio_of(&fb, tr.to);
+        let (q, peak) = (speed_trajectory::RAMP_SHARE, speed_trajectory::PEAK_RATIO);
+        let expected = (0.2 * peak * dw * ratio / (q * 300.0)).sqrt();
+        assert!((expected - 0.520).abs() < 0.002, "{expected}");
+        let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+        assert!((t - expected).abs() < 1e-12, "{t} vs {expected}");
+        // The rise it gives is the rate asked for.
+        let rise = 0.2 * peak / q * dw / (t * t) * ratio;
+        assert!((rise - 300.0).abs() < 1e-9, "{rise}");
+        // It must end by the target: the inertia phase started 0.3 s after the demand, so with
+        // the end phase (0.15 s) a target of 0.85 s leaves 0.4 s.
+        tr.time = 0.35;
+        tr.phase_time = 0.05;
+        cal.shift_time_target = 0.85;
+        let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+        assert!((t - 0.4).abs() < 1e-12, "{t}");
+        // A budget below the acceleration limit's time leaves that time; rate 0, no limit.
+        cal.shift_time_target = 0.5;
+        let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+        assert!((t - peak * 66.0 / 350.0).abs() < 1e-9, "{t}");
+        cal.shift_time_target = 2.0;
+        cal.inertia_torque_rate = 0.0;
+        let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+        assert!((t - peak * 66.0 / 350.0).abs() < 1e-9, "{t}");
     }
 
     #[test]
