@@ -1861,6 +1861,10 @@
     <ScalarVariable name="gearbox.shift.shiftTimeTarget" valueReference="497" description="Upshifts and coast downshifts (oncoming-controlled): time from the demand by which a trajectory lengthened for gearbox.shift.inertiaTorqueRate must end, less gearbox.shift.inertiaPhaseEaseTime and gearbox.shift.endTime (it never shortens one that gearbox.shift.inertiaPhaseAcceleration and gearbox.shift.inertiaPhaseTime set) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.0" max="5.0" start="0.85"/>
     </ScalarVariable>
+    <!-- 498 -->
+    <ScalarVariable name="gearbox.shift.inertiaRunOnDownshift" valueReference="498" description="Power-on downshifts: the input-side inertia (engine, damper, input shafts) with which the off-going element's speed control foresees the input's run-on, the speed it still gains while its acceleration is brought back to zero with the demand rising at gearbox.shift.downshiftTorqueRate; the element takes torque back as soon as that run-on would carry the input past the new synchronous speed (plus gearbox.shift.syncSlipOffset), so that the input reaches it without the acceleration a trajectory it could not follow left it (0: no run-on guard, the look-ahead alone) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="100.0" start="0.4"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -134,6 +134,10 @@ pub struct ShiftCalibration {
     /// Upshifts and coast downshifts: time from the demand by which a trajectory lengthened
     /// for `inertia_torque_rate` ends, with its ease and the end phase [s].
     pub shift_time_target: f64,
+    /// Power-on downshifts: the input-side inertia with which the off-going element's speed
+    /// control foresees the input's run-on while its torque comes back (see `run_on`)
+    /// [kg·m²] (0: no run-on guard).
+    pub inertia_run_on_downshift: f64,
     /// Fill adaptation: change of an element's learned pulse correction per second of error
     /// in its landing delay (0: no adaptation) [s/s].
     pub fill_adaptation_gain: f64,
@@ -1288,7 +1292,15 @@ impl ShiftControl {
                 let x = tr.phase_time / cal.inertia_phase_time;
                 let target = w_from + (w_end - w_from) * smooth_step(x);
                 let predicted = Self::predicted_speed(fb, tr, cal);
+                // In a power-on downshift the error is also the input's run-on past the end:
+                // the demand can only come back at `downshift_torque_rate`, so the element
+                // must start to take torque back while the input still accelerates.
                 let e = d * (predicted - target);
+                let e = if d > 0.0 {
+                    e.max(fb.input_speed - w_end + Self::run_on(fb, tr, cal))
+                } else {
+                    e
+                };
                 // The off-going element holds back what the input's inertia torque along the
                 // trajectory (J times its acceleration, 1.5 Δω / T at the steepest point) does
                 // not need.
@@ -1423,6 +1435,26 @@ impl ShiftControl {
             Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
         }
         false
+    }
+
+    /// Power-on downshifts: the speed [rad/s] the input still gains while its acceleration is
+    /// brought back to zero, the off-going element's demand rising at `downshift_torque_rate`
+    /// of output torque through the old gear: a²/(2·ȧ) with ȧ = rate / (r_from·J), J being
+    /// `inertia_run_on_downshift` (0: none). A trajectory the input cannot follow (a large
+    /// speed step at a high load, 2 -> 1 at high speed: 224 rad/s) leaves the controller at its
+    /// band's lower edge, the input accelerating at full release: once the predicted speed
+    /// reached the end, the rate-limited demand could no longer stop it, and the oncoming
+    /// element caught it at some 500 rad/s² (57.5 m/s³ on the default vehicle). Taking the
+    /// run-on as the speed error, the element takes torque back in time, near the time-optimal
+    /// rise under the rate limit.
+    fn run_on(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        let a = tr.input_acceleration.max(0.0);
+        if cal.inertia_run_on_downshift <= 0.0 || a == 0.0 {
+            return 0.0;
+        }
+        let jerk = cal.downshift_torque_rate
+            / (Self::ratio_of(fb, tr.from) * cal.inertia_run_on_downshift);
+        a * a / (2.0 * jerk)
     }
 
     /// The band [lo, hi] of the speed controller's demand in this step of a power-on downshift:
@@ -1569,6 +1601,7 @@ mod tests {
             inertia_phase_ease_time: 0.0,
             inertia_torque_rate: 0.0,
             shift_time_target: 0.85,
+            inertia_run_on_downshift: 0.0,
             fill_adaptation_gain: 0.0,
             fill_landing_delay: 0.03,
             fill_adaptation_range: 0.01,
@@ -1860,6 +1893,44 @@ mod tests {
             c.currents
         );
         assert_eq!(c.currents[Element::B1.index()], 0.0);
+    }
+
+    #[test]
+    fn a_kickdowns_input_running_on_past_synchronous_makes_the_off_going_element_take_torque_back()
+    {
+        // 2 -> 1 past its trajectory's end, the input 56 rad/s short of the end and still
+        // accelerating at 500 rad/s² (a trajectory it could not follow). The look-ahead alone
+        // sees it short of the end and keeps releasing; the run-on a²/(2·ȧ), ȧ = rate/(r_2·J),
+        // carries it past, and the demand rises.
+        let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+        let fb = feedback(&maps, &factors, 1e5, 300.0);
+        let demand_with = |inertia: f64| {
+            let mut cal = calibration();
+            cal.inertia_run_on_downshift = inertia;
+            let mut tr = kickdown(20.0);
+            tr.phase_time = 2.0 * cal.inertia_phase_time;
+            tr.last_input_speed = 300.0;
+            tr.input_acceleration = 500.0;
+            let run_on = ShiftControl::run_on(&fb, &tr, &cal);
+            let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+            c.downshift(&mut tr, &fb, &cal, 1e-3);
+            (run_on, tr.last_demand, cal)
+        };
+        let (none, released, _) = demand_with(0.0);
+        let (run_on, taken_back, cal) = demand_with(0.4);
+        assert_eq!(none, 0.0);
+        let expected = 500.0_f64.powi(2) * RATIOS[1] * 0.4 / (2.0 * cal.downshift_torque_rate);
+        assert!((run_on - expected).abs() < 1e-9, "{run_on} vs {expected}");
+        let w_end = RATIOS[0] * 100.0 + cal.sync_slip_offset;
+        assert!(
+            300.0 + run_on > w_end,
+            "the run-on must carry it past the end"
+        );
+        assert!(
+            released < 20.0,
+            "without the guard the demand keeps falling: {released}"
+        );
+        assert!(taken_back > 20.0, "with the guard it rises: {taken_back}");
     }
 
     #[test]

@@ -100,6 +100,7 @@ macro_rules! read_shift_settings {
                 inertia_phase_ease_time: values.real(s::INERTIA_PHASE_EASE_TIME),
                 inertia_torque_rate: values.real(s::INERTIA_TORQUE_RATE),
                 shift_time_target: values.real(s::SHIFT_TIME_TARGET),
+                inertia_run_on_downshift: values.real(s::INERTIA_RUN_ON_DOWNSHIFT),
                 fill_adaptation_gain: values.real(s::FILL_ADAPTATION_GAIN),
                 fill_landing_delay: values.real(s::FILL_LANDING_DELAY),
                 fill_adaptation_range: values.real(s::FILL_ADAPTATION_RANGE),
