@@ -57,7 +57,7 @@ K0 = int(round(0.3 / H))  # the demand changes before this step
 MAX_DURATION = 1.0  # s
 MAX_FLARE = 200.0  # rpm
 MAX_JERK = 10.0  # m/s3, part load, default vehicle
-#: The handover ramp's rate eases in and out over this time (shift_control.rs
+#: The handover ramp's rate eases in and out over this time (shift_control/mod.rs
 #: HANDOVER_EASE_TIME), which lengthens the ramp by as much.
 HANDOVER_EASE_TIME = 0.02  # s
 
@@ -216,7 +216,7 @@ UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0
 # 6 -> 5 with rigid tyres). 3 -> 2 (42 -> 10.25 m/s3 rigid; with the tyres' slip, the default,
 # 12.1, then 11.95 since the speed controller restarts from the held load at the breakaway)
 # peaked at the handover ramp's start and end, where its rate stepped and rang the tread: the
-# rate now eases in and out over 20 ms (shift_control.rs HANDOVER_EASE_TIME), 9.83 m/s3 (30 ms:
+# rate now eases in and out over 20 ms (shift_control/mod.rs HANDOVER_EASE_TIME), 9.83 m/s3 (30 ms:
 # 9.50, but the Gearbox rig's 2 -> 1 above then takes 1.007 s). 4 -> 3 (20 -> 15.2 m/s3 rigid,
 # 15.35 with slip, a strict xfail until 2026-12-20) peaked just after the off-going element broke
 # away: the oncoming C3, waiting at the fill-hold current, landed on its plates and carried some

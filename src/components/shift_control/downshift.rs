@@ -1,0 +1,336 @@
+//! Off-going-controlled shifts: power-on downshifts (kickdown) and, as their mirror image,
+//! coast upshifts (fill, breakaway, inertia phase, handover and sync, end).
+
+use super::*;
+
+impl ShiftControl {
+    /// Off-going-controlled shift: power-on downshift (kickdown), and its mirror image, the
+    /// coast upshift (`d` = −1 below: the input falls, the coast torque pulls it down).
+    ///
+    /// Why the jerk peaked at the lock (measured on the default vehicle, part load, e.g. 3 → 2
+    /// at an MG torque of 120 N·m from 10 m/s): at part load the drive torque alone cannot raise
+    /// the input by Δω within the trajectory, so the oncoming element helps and pulls the input
+    /// up with the vehicle's energy; the vehicle decelerates (−0.5 m/s² on 3 → 2, −1.45 m/s² on
+    /// 2 → 1). The handover then began on the approach to the new synchronous speed, and the
+    /// oncoming element, given its full share at synchronous, locked within 20–50 ms. Locked, it
+    /// passes whatever the input torque gives, so the output torque jumped from the hole to the
+    /// new gear's in about the valve lag: Δa ≈ 1.1 m/s² (3 → 2) to 2.4 m/s² (2 → 1) through the
+    /// 10 ms jerk filter, 41 and 80 m/s³. The sign change of the help as the input crossed
+    /// synchronous with the oncoming element still pulling made it a step.
+    ///
+    /// So the output torque must come back while the oncoming element still slips forward (input
+    /// above its synchronous speed), where its torque is its capacity, which the control sets:
+    /// the help fades to zero before synchronous; the off-going element holds the input at
+    /// `sync_slip_offset` above it; the oncoming share ramps at `downshift_torque_rate` of output
+    /// torque; then the oncoming element brings the slip to zero along a smooth step over
+    /// `downshift_sync_time`, so that it locks with (almost) no deceleration of the input left:
+    /// no step in output torque at the lock.
+    pub(super) fn downshift(
+        &mut self,
+        tr: &mut Transition,
+        fb: &Feedback,
+        cal: &ShiftCalibration,
+        h: f64,
+    ) -> bool {
+        let (off, on) = tr.swapped();
+        let (o, n) = (off.index(), on.index());
+        let (w_from, w_to) = Self::synchronous(fb, tr);
+        // The direction the input speed moves: up in a power-on downshift, down in a coast
+        // upshift (its mirror image: the coast torque pulls the input down, the off-going
+        // element holds it back). Speeds and errors below are taken along it.
+        let d = if w_to >= w_from { 1.0 } else { -1.0 };
+        let w_end = w_to + d * cal.sync_slip_offset;
+        // Flare guard: the caps are sized by the input torque at the start of the shift, but a
+        // torque that arrives during it (the engine started in the middle of a kickdown) can
+        // exceed them, and the input then runs away. Beyond twice the offset past the new
+        // synchronous speed the caps grow with the flare, FLARE_GUARD_GAIN per rad/s, and the
+        // demand's rate limit is lifted, so that the elements take what holds the input; the
+        // reference torque follows what they then transmit, so that the handover and the sync
+        // are sized for the torque that is there.
+        let flare = (d * (fb.input_speed - w_end) - cal.sync_slip_offset).max(0.0);
+        if flare > 0.0 {
+            tr.reference_torque = tr.reference_torque.max(fb.drive_torque.abs());
+        }
+        let t_ref = tr.reference_torque;
+        let hi = t_ref * (1.0 + cal.torque_margin) + FLARE_GUARD_GAIN * flare;
+        match tr.phase {
+            Phase::Fill => {
+                // The off-going pressure falls to just above what it must hold within the pulse,
+                // the shortest the fill can be: the engine may run up as soon as it is filled.
+                self.currents[n] = Self::fill_current(tr, cal, h);
+                let ready = Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
+                self.currents[o] = ramp(tr.start_current[o], ready, tr.phase_time, tr.pulse_time);
+                // The oncoming element is not needed before the input is synchronous: the
+                // inertia phase starts with the end of the pulse, the fill completing during it.
+                let pulse_over = tr.phase_time + 0.5 * h >= tr.pulse_time;
+                if pulse_over || Self::fill_done(tr, fb, n, cal, h) {
+                    tr.filled = Self::fill_done(tr, fb, n, cal, h);
+                    Self::next_phase(tr, Phase::Inertia, &self.currents);
+                }
+            }
+            Phase::Inertia
+                if fb.locked[o]
+                    && !fb.locked[n]
+                    && !tr.broke_away
+                    && tr.time - tr.pulse_time < cal.inertia_phase_timeout =>
+            {
+                // Breakaway: the off-going element, filled with a margin above its load, still
+                // holds. Its capacity falls at `downshift_torque_rate` of output torque until
+                // it slips; only then does the trajectory start (the phase time is held at
+                // zero). A speed controller running against a locked element would wind up and
+                // drop the capacity, and with it the output torque, at once at the breakaway.
+                // (Bounded: the breakaway holds the phase time at zero, so it ends by the
+                // timeout counted from the end of the pulse.)
+                let r_from = Self::ratio_of(fb, tr.from);
+                let since = (tr.time - tr.pulse_time).max(0.0);
+                let u =
+                    t_ref * (1.0 + cal.torque_margin) - cal.downshift_torque_rate / r_from * since;
+                self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
+                // The capacity lags the command by the valve and piston (some 20–30 ms), so at
+                // the breakaway the command is already that lag times the ramp rate below the
+                // load, and the speed controller, whose demand starts from the last one and
+                // moves at the torque rate, kept it there: the capacity went on falling to the
+                // command within the lag, a torque drop of up to half the load in some 20 ms
+                // (kickdown 4 -> 3 at 1/4 load: 16 m/s³, ringing the tyre tread). Held, the
+                // element carries the input torque: the demand restarts from that.
+                tr.last_demand = u.max(fb.drive_torque.abs().min(hi));
+                if !tr.filled && Self::landed(tr, fb, n, cal) {
+                    tr.filled = true;
+                }
+                self.currents[n] = if tr.filled {
+                    fb.maps[n].kiss_current()
+                } else {
+                    cal.fill_hold_current
+                };
+                tr.phase_time = 0.0;
+                tr.integral = 0.0;
+            }
+            Phase::Inertia => {
+                tr.broke_away = true;
+                // The off-going element lets the engine run up along the smooth step to just
+                // above the new synchronous speed; the oncoming one waits at its kiss point.
+                let x = tr.phase_time / cal.inertia_phase_time;
+                let target = w_from + (w_end - w_from) * smooth_step(x);
+                let predicted = Self::predicted_speed(fb, tr, cal);
+                // In a power-on downshift the error is also the input's run-on past the end:
+                // the demand can only come back at `downshift_torque_rate`, so the element
+                // must start to take torque back while the input still accelerates.
+                let e = d * (predicted - target);
+                let e = if d > 0.0 {
+                    e.max(fb.input_speed - w_end + Self::run_on(fb, tr, cal))
+                } else {
+                    e
+                };
+                // The off-going element holds back what the input's inertia torque along the
+                // trajectory (J times its acceleration, 1.5 Δω / T at the steepest point) does
+                // not need.
+                let inertia_torque = Self::inertia_torque(
+                    cal.inertia_feedforward_downshift,
+                    SMOOTH_STEP_PEAK_RATIO,
+                    w_end - w_from,
+                    cal.inertia_phase_time,
+                    smooth_step_rate(x),
+                );
+                let base = t_ref
+                    * (1.0 - (1.0 - cal.downshift_slip_fraction) * smooth_step_rate(x))
+                    - inertia_torque;
+                // Split range: where releasing the off-going element is not enough (a light
+                // load cannot raise the engine speed in time) the oncoming element helps pull
+                // the input up, up to `pull_torque`, at the cost of a deeper torque hole. The
+                // help must be gone when the input crosses the oncoming element's synchronous
+                // speed (its torque changes sign there), and it can only fade at
+                // `downshift_torque_rate` of output torque: it is limited to what that rate
+                // takes away in the time the input needs to get there at its present
+                // acceleration. (A slow input leaves it all; it then speeds up and the limit
+                // falls, so the input arrives with hardly any help left.)
+                let to_go = (d * (w_to - predicted)).max(0.0);
+                let time_to_sync = to_go / (d * tr.input_acceleration).max(1.0);
+                let fade_rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
+                // A tenth of it stays down to synchronous, so that a light load gets there
+                // against the drag of the open elements (that much changes sign at the crossing).
+                let floor = 0.1 * cal.pull_torque;
+                let help = cal.pull_torque.min(fade_rate * time_to_sync).max(floor);
+                // The demand moves at most at `downshift_torque_rate` of output torque per
+                // second (through the old gear while the off-going element transmits it,
+                // through the new one while the oncoming element helps): the torque hole opens
+                // and closes as a ramp of bounded jerk. The limits narrow to that band, so that
+                // the controller's integral does not wind up against it.
+                let (lo, up) = if flare > 0.0 {
+                    (-help, hi)
+                } else {
+                    Self::rate_band(fb, tr, cal, h, -help, hi)
+                };
+                let u = speed_control(&mut tr.integral, e, h, base, lo, up, cal);
+                tr.last_demand = u;
+                self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));
+                // Until its fill is detected the oncoming element stays at the fill-hold
+                // current (its piston still moving to the plates), then at its kiss point.
+                if !tr.filled && Self::landed(tr, fb, n, cal) {
+                    tr.filled = true;
+                }
+                let waiting = if tr.filled {
+                    fb.maps[n].kiss_current()
+                } else {
+                    cal.fill_hold_current
+                };
+                self.currents[n] =
+                    Self::controlled_current(fb, tr.to, on, (-u).max(0.0)).max(waiting);
+                // The handover starts once the input is past the new synchronous speed by half
+                // the offset: the oncoming element then slips forward and transmits its
+                // capacity. (Locked already: the input crossed synchronous in a single step.)
+                let above = d * (fb.input_speed - w_to) >= 0.5 * cal.sync_slip_offset;
+                // Locked in this phase (a light load whose input crept up to synchronous with
+                // the help still on: the element caught it at zero slip with a few N·m), it must
+                // take the load before the need outgrows its lagging capacity: the end phase's
+                // current goes out in this very step. Passed through the handover first, one
+                // step each, the current rose 2 ms late and the element slipped again for 2 ms
+                // (Gearbox rig, kickdown 3 -> 2 at 30 N·m from 3000 rpm with a 180 N·m help:
+                // locked twice).
+                if fb.locked[n] {
+                    Self::next_phase(tr, Phase::End, &self.currents);
+                    return self.end_phase(tr, fb, cal);
+                }
+                if above || tr.phase_time >= cal.inertia_phase_timeout {
+                    // The integral carries on: clearing it here would step the off-going
+                    // capacity (and the output torque) at the start of the handover.
+                    Self::next_phase(tr, Phase::Torque, &self.currents);
+                }
+            }
+            Phase::Torque => {
+                // Handover, then synchronization.
+                // The ease only in power-on downshifts: in coast upshifts (d < 0) it measured
+                // worse on the map (coast 1 -> 2 at 3/4 load 35.4 -> 39.0 m/s3, coast 4 -> 6 at
+                // 1/4 load over 1.0 s).
+                let ease = if d > 0.0 { HANDOVER_EASE_TIME } else { 0.0 };
+                let (ramp_time, handover_time) = Self::downshift_handover(fb, tr, cal, ease);
+                let s = tr.phase_time - handover_time;
+                if s <= 0.0 {
+                    // The oncoming share rises at a constant rate, so that the output torque
+                    // goes from the old gear's to the new gear's at `downshift_torque_rate`,
+                    // the rate easing in and out at the ends (`HANDOVER_EASE_TIME`); the
+                    // off-going element, speed-controlled, holds the input at the offset and
+                    // carries what the oncoming one does not yet take.
+                    let y = eased_ramp(tr.phase_time, ramp_time, ease);
+                    self.currents[n] = Self::controlled_current(fb, tr.to, on, t_ref * y);
+                    let e = d * (Self::predicted_speed(fb, tr, cal) - w_end);
+                    // A coast upshift's input reaches synchronous still decelerating, the
+                    // off-going element carrying the load less the input's inertia torque (coast
+                    // 1 -> 2 at 3/4 load: 39 of 105 N·m): its share starts from what it carried
+                    // (the last demand) and moves to the load as the oncoming share rises, so
+                    // that it does not step to the whole load when the handover starts (at 3/4
+                    // load, medium speed: 35.7 -> 21.2 m/s³; at full load 54.8 -> 31.7). In
+                    // kickdowns the same moved four shifts each way on the map: they keep the
+                    // plain share.
+                    let carried = if d < 0.0 {
+                        let last = tr.last_demand.clamp(0.0, t_ref);
+                        last + (t_ref - last) * y
+                    } else {
+                        t_ref
+                    };
+                    let ff = carried * (1.0 - y);
+                    let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
+                    self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
+                } else {
+                    // The oncoming element carries the load and brings the input down to
+                    // synchronous along a smooth step (zero slope at the lock): it locks with
+                    // no input deceleration left, so the output torque does not step.
+                    if s - h <= 0.0 {
+                        tr.integral = 0.0;
+                    }
+                    let target = w_end
+                        - d * cal.sync_slip_offset * smooth_step(s / cal.downshift_sync_time)
+                        - d * cal.sync_speed_tolerance
+                            * smooth_step(s / cal.downshift_sync_time - 1.0);
+                    let e = d * (Self::predicted_speed(fb, tr, cal) - target);
+                    let u = speed_control(&mut tr.integral, e, h, t_ref, 0.0, 2.0 * hi, cal);
+                    self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
+                    self.currents[o] = 0.0;
+                }
+                // Locked: the end phase gives the oncoming element at once the capacity to carry
+                // its share, so that it does not slip again.
+                if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
+                    Self::next_phase(tr, Phase::End, &self.currents);
+                }
+            }
+            Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
+        }
+        false
+    }
+
+    /// Power-on downshifts: the speed [rad/s] the input still gains while its acceleration is
+    /// brought back to zero, the off-going element's demand rising at `downshift_torque_rate`
+    /// of output torque through the old gear: a²/(2·ȧ) with ȧ = rate / (r_from·J), J being
+    /// `inertia_run_on_downshift` (0: none). A trajectory the input cannot follow (a large
+    /// speed step at a high load, 2 -> 1 at high speed: 224 rad/s) leaves the controller at its
+    /// band's lower edge, the input accelerating at full release: once the predicted speed
+    /// reached the end, the rate-limited demand could no longer stop it, and the oncoming
+    /// element caught it at some 500 rad/s² (57.5 m/s³ on the default vehicle). Taking the
+    /// run-on as the speed error, the element takes torque back in time, near the time-optimal
+    /// rise under the rate limit.
+    pub(super) fn run_on(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        let a = tr.input_acceleration.max(0.0);
+        if cal.inertia_run_on_downshift <= 0.0 || a == 0.0 {
+            return 0.0;
+        }
+        let jerk = cal.downshift_torque_rate
+            / (Self::ratio_of(fb, tr.from) * cal.inertia_run_on_downshift);
+        a * a / (2.0 * jerk)
+    }
+
+    /// The band [lo, hi] of the speed controller's demand in this step of a power-on downshift:
+    /// the given limits, narrowed to what `downshift_torque_rate` of output torque allows from
+    /// the last demand (through the old gear for a positive demand, the new one for a negative).
+    pub(super) fn rate_band(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        h: f64,
+        lo: f64,
+        hi: f64,
+    ) -> (f64, f64) {
+        let (r_from, r_to) = (Self::ratio_of(fb, tr.from), Self::ratio_of(fb, tr.to));
+        // Output torque of a demand, and back (the ratio changes where the demand crosses 0).
+        let out = |x: f64| if x >= 0.0 { x * r_from } else { x * r_to };
+        let back = |y: f64| if y >= 0.0 { y / r_from } else { y / r_to };
+        let d = cal.downshift_torque_rate * h;
+        let last = out(tr.last_demand);
+        let lo = lo.max(back(last - d)).min(hi);
+        (lo, hi.min(back(last + d)).max(lo))
+    }
+
+    /// The handover ramp of a power-on downshift, (ramp, total) [s]: the output torque changes
+    /// from what the off-going element transmitted at the end of the inertia phase (the demand,
+    /// through the old gear: the torque hole may not be closed yet) to the new gear's,
+    /// t_ref·|r_to|, at `downshift_torque_rate`, and never quicker than
+    /// `downshift_torque_phase_time`: that is `ramp`, the constant-rate part's equivalent
+    /// duration (see [`eased_ramp`]); `total` adds the ease of its ends, which keeps the peak
+    /// rate. (Fitting the ease into the shortest handover instead raises the rate between the
+    /// ends: the default vehicle's 3 → 2 kickdown at part load then peaks at 12.0 m/s³.)
+    pub(super) fn downshift_handover(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        ease: f64,
+    ) -> (f64, f64) {
+        let ramp = Self::downshift_ramp_time(fb, tr, cal).max(cal.downshift_torque_phase_time);
+        (ramp, ramp + ease.min(ramp))
+    }
+
+    /// The time the handover's torque step takes at `downshift_torque_rate` of output torque
+    /// (the output torque going from the off-going element's share at the end of the inertia
+    /// phase to the new gear's, t_ref·|r_to|).
+    pub(super) fn downshift_ramp_time(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+    ) -> f64 {
+        let r = |g: Gear| Self::ratio_of(fb, g);
+        let start = if tr.last_demand >= 0.0 {
+            tr.last_demand * r(tr.from)
+        } else {
+            tr.last_demand * r(tr.to)
+        };
+        let step = (tr.reference_torque * r(tr.to) - start).abs();
+        step / cal.downshift_torque_rate
+    }
+}

@@ -1,0 +1,765 @@
+//! Unit tests of the shift control.
+
+use super::*;
+
+fn calibration() -> ShiftCalibration {
+    ShiftCalibration {
+        hold_current: 1.0,
+        fill_pulse_current: 1.0,
+        fill_pulse_time: 0.035,
+        fill_hold_current: 0.17,
+        fill_hold_time: 0.08,
+        torque_phase_time: 0.2,
+        torque_margin: 0.2,
+        inertia_phase_margin: 0.6,
+        inertia_phase_timeout: 1.5,
+        end_time: 0.15,
+        torque_reduction_fraction: 0.4,
+        min_reference_torque: 30.0,
+        downshift_slip_fraction: 0.7,
+        power_on_threshold: 10.0,
+        sync_speed_tolerance: 3.0,
+        inertia_phase_time: 0.25,
+        inertia_phase_acceleration: 350.0,
+        inertia_phase_time_max: 0.45,
+        torque_phase_rate: 1600.0,
+        slip_control_gain: 5.0,
+        slip_control_integral_gain: 50.0,
+        slip_control_look_ahead: 0.05,
+        sync_slip_offset: 3.0,
+        fill_detection_pressure: 1.3e5,
+        fill_landing_rise: 3000.0,
+        downshift_torque_phase_time: 0.1,
+        downshift_torque_rate: 1600.0,
+        downshift_sync_time: 0.07,
+        pull_torque: 120.0,
+        inertia_feedforward: 0.0,
+        inertia_feedforward_downshift: 0.0,
+        inertia_phase_ease_time: 0.0,
+        inertia_torque_rate: 0.0,
+        shift_time_target: 0.85,
+        inertia_run_on_downshift: 0.0,
+        fill_adaptation_gain: 0.0,
+        fill_landing_delay: 0.03,
+        fill_adaptation_range: 0.01,
+    }
+}
+
+/// Capacity 0 up to 0.15 A (the kiss point), then 1000 N·m/A.
+fn maps() -> [CapacityMap; 5] {
+    std::array::from_fn(|_| CapacityMap::new(1.0, |i| 1000.0 * (i - 0.15).max(0.0), 0.15))
+}
+
+const RATIOS: [f64; 7] = [3.53, 2.14, 1.48, 1.16, 0.87, 0.68, -3.09];
+
+fn feedback<'a>(
+    maps: &'a [CapacityMap; 5],
+    factors: &'a [[f64; 5]; 7],
+    pressure: f64,
+    w_in: f64,
+) -> Feedback<'a> {
+    Feedback {
+        locked: [false; 5],
+        slip: [0.0; 5],
+        drive_torque: 100.0,
+        input_speed: w_in,
+        output_speed: 100.0,
+        chamber_pressure: [pressure; 5],
+        ratios: &RATIOS,
+        torque_factors: factors,
+        maps,
+    }
+}
+
+/// A power-on 2 → 1 downshift in progress, the controller's last demand `last` [N·m].
+fn kickdown(last: f64) -> Transition {
+    Transition {
+        kind: Kind::OffgoingControlled,
+        from: Gear::Forward(2),
+        to: Gear::Forward(1),
+        offgoing: Some(Element::B1),
+        oncoming: Some(Element::B2),
+        phase: Phase::Inertia,
+        phase_time: 0.0,
+        time: 0.0,
+        reference_torque: 100.0,
+        measured_torque: 100.0,
+        trajectory_offset: None,
+        power_on: true,
+        filled: true,
+        broke_away: true,
+        min_pressure: f64::INFINITY,
+        integral: 0.0,
+        last_input_speed: 0.0,
+        input_acceleration: 0.0,
+        last_demand: last,
+        pulse_time: 0.035,
+        learns: false,
+        landing_delay: None,
+        recording: false,
+        curve: Vec::new(),
+        start_current: [0.0; 5],
+        initial_current: [0.0; 5],
+    }
+}
+
+#[test]
+fn fill_adaptation_moves_by_the_gain_times_the_landing_error_within_its_range() {
+    let cal = ShiftCalibration {
+        fill_adaptation_gain: 0.05,
+        fill_landing_delay: 0.04,
+        fill_adaptation_range: 0.002,
+        ..calibration()
+    };
+    let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+    let mut tr = kickdown(0.0);
+    tr.learns = true;
+    // Landed 60 ms after the pulse, 20 ms late: the pulse lengthens by 0.05 x 20 ms = 1 ms.
+    tr.landing_delay = Some(0.06);
+    control.learn_fill(&tr, &cal);
+    let b2 = Element::B2.index();
+    assert!((control.fill_adaptation[b2] - 0.001).abs() < 1e-12);
+    assert!(!control.adapted.unwrap().at_limit);
+    // Again: 2 ms, the range; once more, still 2 ms, and the update says so.
+    control.learn_fill(&tr, &cal);
+    assert!((control.fill_adaptation[b2] - 0.002).abs() < 1e-12);
+    control.learn_fill(&tr, &cal);
+    assert!((control.fill_adaptation[b2] - 0.002).abs() < 1e-12);
+    assert!(control.adapted.unwrap().at_limit);
+    // An early landing (1 ms after the pulse) shortens it: 0.05 x 39 ms = 1.95 ms.
+    tr.landing_delay = Some(0.001);
+    control.learn_fill(&tr, &cal);
+    assert!((control.fill_adaptation[b2] - 0.00005).abs() < 1e-12);
+    // A shift that did not start drained teaches nothing, nor one with the gain at 0.
+    tr.learns = false;
+    control.learn_fill(&tr, &cal);
+    assert!((control.fill_adaptation[b2] - 0.00005).abs() < 1e-12);
+    // The other elements are untouched.
+    let others: f64 = (0..5)
+        .filter(|&i| i != b2)
+        .map(|i| control.fill_adaptation[i])
+        .sum();
+    assert_eq!(others, 0.0);
+}
+
+#[test]
+fn the_next_shift_fills_with_the_learned_pulse_only_from_drained() {
+    let cal = ShiftCalibration {
+        fill_adaptation_gain: 0.05,
+        ..calibration()
+    };
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    // A 2 -> 3 (power-on: oncoming-controlled, C3 oncoming) with C3's learned correction
+    // and chamber pressure as given, no fill curve recorded yet.
+    let start = |correction: f64, pressure: f64| {
+        let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+        control.fill_adaptation[Element::C3.index()] = correction;
+        control.start(
+            Gear::Forward(3),
+            &feedback(&maps, &factors, pressure, 214.0),
+            &cal,
+        );
+        control.transition.unwrap()
+    };
+    // Drained: 35 + 4 ms, and the shift measures the fill.
+    let tr = start(0.004, 0.0);
+    assert_eq!(tr.oncoming, Some(Element::C3));
+    assert!((tr.pulse_time - 0.039).abs() < 1e-12);
+    assert!(tr.learns);
+    // With oil left in its lines (0.5 bar) the fill still uses the correction but does not
+    // measure the fill volume.
+    assert!(!start(0.004, 0.5e5).learns);
+    // A corrupt correction beyond the range is used only up to the range (10 ms).
+    assert!((start(1.0, 0.0).pulse_time - 0.045).abs() < 1e-12);
+}
+
+#[test]
+fn residual_oil_shortens_the_pulse_by_the_time_a_drained_fill_took_to_put_it_in() {
+    // A drained fill whose valve lags 2 ms, then 1 bar per 10 ms (0.1 bar/ms), sampled at
+    // 1 ms: p = 0 up to 2 ms, then 1e4 Pa/ms.
+    let curve: Vec<[f64; 2]> = (0..=30)
+        .map(|k| {
+            let t = k as f64 * 1e-3;
+            [t, 1e7 * (t - 0.002).max(0.0)]
+        })
+        .collect();
+    // 0.5 bar was reached at 7 ms; at full flow it is 5 ms of pulse, which is what the next
+    // pulse may leave out (its valve lags the same 2 ms).
+    assert!((residual_time(&curve, 0.5e5) - 0.005).abs() < 1e-12);
+    // Between samples: linear.
+    assert!((residual_time(&curve, 0.55e5) - 0.0055).abs() < 1e-12);
+    // Beyond the curve (the piston is stroked already): the whole recorded pulse.
+    assert!((residual_time(&curve, 9e5) - 0.030).abs() < 1e-12);
+    // No curve yet, or no oil: nothing.
+    assert_eq!(residual_time(&[], 0.5e5), 0.0);
+    assert_eq!(residual_time(&curve, 0.0), 0.0);
+}
+
+#[test]
+fn a_restored_swap_without_one_of_its_elements_is_refused() {
+    let cal = calibration();
+    let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+    c.transition = Some(kickdown(0.0));
+    assert!(c.check_restored().is_ok());
+    let mut bad = c.clone();
+    bad.transition.as_mut().unwrap().oncoming = None;
+    assert!(bad.check_restored().unwrap_err().contains("swap"));
+    let mut bad = c;
+    bad.transition.as_mut().unwrap().offgoing = None;
+    assert!(bad.check_restored().unwrap_err().contains("swap"));
+}
+
+#[test]
+fn a_restored_state_with_a_corrupt_fill_memory_is_refused() {
+    let cal = calibration();
+    let good = ShiftControl::new(Gear::Forward(2), &cal);
+    assert!(good.check_restored().is_ok());
+    let mut bad = good.clone();
+    bad.fill_adaptation[2] = f64::NAN;
+    assert!(bad
+        .check_restored()
+        .unwrap_err()
+        .contains("fill adaptation"));
+    let mut bad = good.clone();
+    bad.fill_curves[1] = vec![[0.0, f64::INFINITY]];
+    assert!(bad.check_restored().unwrap_err().contains("fill curve"));
+    let mut bad = good;
+    bad.fill_curves[0] = vec![[0.0, 0.0]; FILL_CURVE_POINTS + 1];
+    assert!(bad.check_restored().unwrap_err().contains("fill curve"));
+}
+
+#[test]
+fn demand_moves_at_the_output_torque_rate_through_the_gear_it_acts_in() {
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    // 1600 N·m/s for 1 ms is 1.6 N·m of output torque: through 2nd (2.14) while the
+    // off-going element transmits the demand.
+    let (lo, hi) = ShiftControl::rate_band(&fb, &kickdown(50.0), &cal, 1e-3, -120.0, 120.0);
+    assert!((lo - (50.0 - 1.6 / 2.14)).abs() < 1e-12, "{lo}");
+    assert!((hi - (50.0 + 1.6 / 2.14)).abs() < 1e-12, "{hi}");
+    // Crossing zero, the rest of the step acts through 1st (3.53), the helping element's.
+    let last = 0.5 / 2.14;
+    let (lo, _) = ShiftControl::rate_band(&fb, &kickdown(last), &cal, 1e-3, -120.0, 120.0);
+    assert!((lo - (0.5 - 1.6) / 3.53).abs() < 1e-12, "{lo}");
+    // The given limits still bound it.
+    let (lo, hi) = ShiftControl::rate_band(&fb, &kickdown(50.0), &cal, 1e-3, -120.0, 49.9);
+    assert_eq!(hi, 49.9);
+    assert!(lo <= hi);
+}
+
+#[test]
+fn handover_ramp_lasts_the_output_torque_step_over_the_rate() {
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    // The off-going element carried all 100 N·m in 2nd: the step to 1st is 100 (3.53 − 2.14)
+    // = 139 N·m, 0.087 s at 1600 N·m/s, so the shortest handover, 0.1 s, applies, and the
+    // ease of its ends adds HANDOVER_EASE_TIME.
+    let tr = kickdown(100.0);
+    let step = 100.0 * (ShiftControl::ratio_of(&fb, tr.to) - ShiftControl::ratio_of(&fb, tr.from));
+    let t = ShiftControl::downshift_ramp_time(&fb, &tr, &cal);
+    assert!(
+        (t - step / 1600.0).abs() < 1e-12 && (t - 0.087).abs() < 1e-3,
+        "{t}"
+    );
+    let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
+    assert!((ramp - 0.1).abs() < 1e-12, "{ramp}");
+    assert!(
+        (total - (0.1 + HANDOVER_EASE_TIME)).abs() < 1e-12,
+        "{total}"
+    );
+    // Nothing carried (the torque hole still open): 353 N·m at 1600 N·m/s.
+    let tr = kickdown(0.0);
+    let t = ShiftControl::downshift_ramp_time(&fb, &tr, &cal);
+    assert!((t - 353.0 / 1600.0).abs() < 1e-12, "{t}");
+    let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
+    assert!(
+        ramp == t && (total - (t + HANDOVER_EASE_TIME)).abs() < 1e-15,
+        "{total}"
+    );
+    // An ease longer than the ramp is cut to it.
+    let mut short = cal.clone();
+    short.downshift_torque_phase_time = 0.01;
+    short.downshift_torque_rate = 1e9;
+    let (ramp, total) =
+        ShiftControl::downshift_handover(&fb, &kickdown(100.0), &short, HANDOVER_EASE_TIME);
+    assert!(
+        (ramp - 0.01).abs() < 1e-12 && (total - 0.02).abs() < 1e-12,
+        "{ramp} {total}"
+    );
+}
+
+/// A power-on 2 → 3 upshift (oncoming-controlled) in `phase`, 100 N·m of reference torque.
+fn upshift_2_3(phase: Phase) -> Transition {
+    Transition {
+        kind: Kind::Upshift,
+        from: Gear::Forward(2),
+        to: Gear::Forward(3),
+        offgoing: Some(Element::B1),
+        oncoming: Some(Element::C3),
+        phase,
+        power_on: true,
+        ..kickdown(0.0)
+    }
+}
+
+#[test]
+fn a_power_off_upshift_hands_over_no_load() {
+    // 2 -> 3 in its torque phase, the oncoming C3 filled at 0.3 A: at zero input torque
+    // (power off) it waits at its kiss point; under power it rises from its fill current.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let current = |power_on: bool| {
+        let mut tr = upshift_2_3(Phase::Torque);
+        tr.power_on = power_on;
+        tr.reference_torque = cal.min_reference_torque;
+        tr.phase_time = 0.01;
+        tr.start_current[Element::C3.index()] = 0.3;
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        c.currents[Element::C3.index()]
+    };
+    let kiss = maps[Element::C3.index()].kiss_current();
+    assert!((current(false) - kiss).abs() < 1e-12, "{}", current(false));
+    assert!(current(true) >= 0.3, "{}", current(true));
+}
+
+#[test]
+fn a_lock_in_a_kickdowns_inertia_phase_carries_the_load_in_the_same_step() {
+    // 2 -> 1: the oncoming B2 caught the input at synchronous with the help still on. In
+    // that very step the control is in its end phase and B2 has the current to carry its
+    // share of the reference torque with margin; the off-going B1 is open.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let mut fb = feedback(&maps, &factors, 1e5, 353.0);
+    fb.locked[Element::B2.index()] = true;
+    let mut tr = kickdown(-5.0);
+    tr.phase_time = 0.3;
+    let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+    c.downshift(&mut tr, &fb, &cal, 1e-3);
+    assert_eq!(tr.phase, Phase::End);
+    let carry = maps[Element::B2.index()].current_for(100.0 * (1.0 + cal.torque_margin));
+    assert!(
+        c.currents[Element::B2.index()] >= carry - 1e-12,
+        "{:?}",
+        c.currents
+    );
+    assert_eq!(c.currents[Element::B1.index()], 0.0);
+}
+
+#[test]
+fn a_kickdowns_input_running_on_past_synchronous_makes_the_off_going_element_take_torque_back() {
+    // 2 -> 1 past its trajectory's end, the input 56 rad/s short of the end and still
+    // accelerating at 500 rad/s² (a trajectory it could not follow). The look-ahead alone
+    // sees it short of the end and keeps releasing; the run-on a²/(2·ȧ), ȧ = rate/(r_2·J),
+    // carries it past, and the demand rises.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 300.0);
+    let demand_with = |inertia: f64| {
+        let mut cal = calibration();
+        cal.inertia_run_on_downshift = inertia;
+        let mut tr = kickdown(20.0);
+        tr.phase_time = 2.0 * cal.inertia_phase_time;
+        tr.last_input_speed = 300.0;
+        tr.input_acceleration = 500.0;
+        let run_on = ShiftControl::run_on(&fb, &tr, &cal);
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.downshift(&mut tr, &fb, &cal, 1e-3);
+        (run_on, tr.last_demand, cal)
+    };
+    let (none, released, _) = demand_with(0.0);
+    let (run_on, taken_back, cal) = demand_with(0.4);
+    assert_eq!(none, 0.0);
+    let expected = 500.0_f64.powi(2) * RATIOS[1] * 0.4 / (2.0 * cal.downshift_torque_rate);
+    assert!((run_on - expected).abs() < 1e-9, "{run_on} vs {expected}");
+    let w_end = RATIOS[0] * 100.0 + cal.sync_slip_offset;
+    assert!(
+        300.0 + run_on > w_end,
+        "the run-on must carry it past the end"
+    );
+    assert!(
+        released < 20.0,
+        "without the guard the demand keeps falling: {released}"
+    );
+    assert!(taken_back > 20.0, "with the guard it rises: {taken_back}");
+}
+
+#[test]
+fn a_coast_upshifts_handover_starts_the_off_going_share_from_its_last_demand() {
+    // Coast 1 -> 2 (off-going B2, oncoming B1), the input held at the offset below the new
+    // synchronous speed (no speed error): in the handover's first step B2 carries about
+    // the 40 N·m it carried at the end of the inertia phase, not the 100 N·m load.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let mut fb = feedback(&maps, &factors, 1e5, 214.0 - cal.sync_slip_offset);
+    fb.drive_torque = -100.0;
+    let mut tr = kickdown(40.0);
+    (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
+    (tr.offgoing, tr.oncoming) = (Some(Element::B2), Some(Element::B1));
+    (tr.phase, tr.phase_time, tr.power_on) = (Phase::Torque, 1e-3, false);
+    let mut c = ShiftControl::new(Gear::Forward(1), &cal);
+    c.downshift(&mut tr, &fb, &cal, 1e-3);
+    let b2 = c.currents[Element::B2.index()];
+    let map = &maps[Element::B2.index()];
+    assert!(
+        b2 > map.current_for(39.0) && b2 < map.current_for(42.0),
+        "{b2} A"
+    );
+}
+
+#[test]
+fn an_engaging_element_that_locks_goes_to_its_holding_current() {
+    // Lock -> 1st at standstill: B2 engages (C2 stays, C1 and C3 let go). In the fill, B2
+    // is at the fill pulse's current until it locks, then at its holding current (the fill
+    // would have held it at the fill-hold current by then).
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let mut fb = feedback(&maps, &factors, 1e5, 0.0);
+    let mut c = ShiftControl::new(Gear::Lock, &cal);
+    c.step(Gear::Forward(1), &fb, &cal, 1e-3);
+    let b2 = Element::B2.index();
+    assert_eq!(c.phase(), Phase::Fill);
+    assert_eq!(c.currents[b2], cal.fill_pulse_current);
+    fb.locked[b2] = true;
+    for _ in 0..40 {
+        c.step(Gear::Forward(1), &fb, &cal, 1e-3);
+    }
+    assert_eq!(c.phase(), Phase::Fill);
+    assert_eq!(c.currents[b2], cal.hold_current);
+    assert_eq!(c.currents[Element::C2.index()], cal.hold_current);
+}
+
+#[test]
+fn inertia_feedforward_is_the_inertia_times_the_trajectory_acceleration() {
+    const PEAK: f64 = speed_trajectory::PEAK_RATIO;
+    // The trajectory w(t) = Δω · position(t), plain and eased over 40 ms, differentiated
+    // numerically: the feedforward must be J·dw/dt all along it (and 0 at both ends).
+    let (j, dw, duration) = (0.2, -75.0, 0.32);
+    for ease in [0.0, 0.04] {
+        let eased = |t: f64| speed_trajectory::eased(t, duration, ease);
+        let w = |t: f64| dw * eased(t).0;
+        let end = duration + ease;
+        for k in 0..=20 {
+            let t = end * f64::from(k) / 20.0;
+            let d = 1e-6;
+            let rate = (w((t + d).min(end)) - w((t - d).max(0.0))) / (2.0 * d);
+            let expected = j * rate.abs();
+            let got = ShiftControl::inertia_torque(j, PEAK, dw, duration, eased(t).1);
+            assert!(
+                (got - expected).abs() < 1e-3 * (1.0 + expected),
+                "ease {ease}, {k}: {got} vs {expected}"
+            );
+        }
+        assert_eq!(eased(0.0), (0.0, 0.0));
+        let (pos, rate) = eased(end);
+        assert!(
+            (pos - 1.0).abs() < 1e-12 && rate.abs() < 1e-12,
+            "{pos} {rate}"
+        );
+    }
+    // Its peak, PEAK_RATIO Δω / T · J: 78.1 N·m.
+    let peak = ShiftControl::inertia_torque(j, PEAK, dw, duration, 1.0);
+    assert!((peak - j / 0.6 * 75.0 / 0.32).abs() < 1e-9, "{peak}");
+    assert_eq!(
+        ShiftControl::inertia_torque(0.0, PEAK, dw, duration, 1.0),
+        0.0
+    );
+    // Eased, the acceleration ramps in: its rate of rise at the start is finite (the plain
+    // trapezoid's is PEAK_RATIO / RAMP_SHARE · Δω / T² at once), and it reaches the plain
+    // one's only after the ease.
+    let (_, early) = speed_trajectory::eased(0.001, duration, 0.04);
+    let (_, plain) = speed_trajectory::eased(0.001, duration, 0.0);
+    assert!(early < 0.05 * plain, "{early} vs {plain}");
+}
+
+#[test]
+fn inertia_feedforward_raises_a_light_upshift_oncoming_current() {
+    // Power-on 2 -> 3 at hardly any load, halfway along its trajectory and on it (no
+    // speed error): with the feedforward the oncoming element carries J times the
+    // trajectory's acceleration, far above the load-scaled margin.
+    let maps = maps();
+    let factors = [[1.0; 5]; 7];
+    let current = |j: f64| {
+        let mut cal = calibration();
+        cal.inertia_feedforward = j;
+        let mut fb = feedback(&maps, &factors, 1e5, 214.0);
+        let (w_from, w_to) = ShiftControl::synchronous(&fb, &upshift_2_3(Phase::Inertia));
+        let mut tr = upshift_2_3(Phase::Inertia);
+        tr.reference_torque = 1.0;
+        tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, &cal);
+        // On the trajectory, which started at the old synchronous speed.
+        tr.trajectory_offset = Some(0.0);
+        fb.input_speed = 0.5 * (w_from + w_to);
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        c.currents[Element::C3.index()]
+    };
+    let (without, with) = (current(0.0), current(0.2));
+    // 0.2 kg.m2 x 1.67 x 66 rad/s / 0.314 s = 70 N.m: 0.07 A more on the 1000 N.m/A map.
+    assert!((with - without - 0.07).abs() < 0.005, "{without} -> {with}");
+}
+
+#[test]
+fn trajectory_lasts_the_speed_step_over_the_acceleration_limit() {
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    // Output at 100 rad/s: 2 → 3 is a step of 100 (2.14 − 1.48) = 66 rad/s, whose trapezoid
+    // peaks at 350 rad/s² over 1.67 × 66 / 350 = 0.314 s.
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let t = ShiftControl::trajectory_time(&fb, &upshift_2_3(Phase::Inertia), &cal);
+    let peak = speed_trajectory::PEAK_RATIO;
+    assert!((t - peak * 66.0 / 350.0).abs() < 1e-9, "{t}");
+    // 1 → 2 (139 rad/s: 0.662 s) is cut to the longest, 0.45 s; 5 → 6 (19 rad/s: 0.090 s)
+    // lasts the shortest, 0.25 s.
+    let mut tr = upshift_2_3(Phase::Inertia);
+    (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
+    assert_eq!(ShiftControl::trajectory_time(&fb, &tr, &cal), 0.45);
+    (tr.from, tr.to) = (Gear::Forward(5), Gear::Forward(6));
+    assert_eq!(ShiftControl::trajectory_time(&fb, &tr, &cal), 0.25);
+    // A longest time below the shortest leaves the shortest.
+    let mut short = cal.clone();
+    short.inertia_phase_time_max = 0.1;
+    (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
+    assert_eq!(ShiftControl::trajectory_time(&fb, &tr, &short), 0.25);
+}
+
+#[test]
+fn trajectory_lengthens_for_the_inertia_torque_rate_within_the_shift_time_target() {
+    // 2 → 3 at an output speed of 100 rad/s: Δω = 66 rad/s, new ratio 1.48. With J = 0.2 and
+    // 300 N·m/s, the trapezoid's inertia torque at the output rises at
+    // J · PEAK_RATIO / RAMP_SHARE · Δω / T² · 1.48 = 300 N·m/s over
+    // T = sqrt(0.2 · 1.667 · 66 · 1.48 / (0.4 · 300)) = 0.520 s, longer than the acceleration
+    // limit's 0.314 s.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let mut cal = calibration();
+    cal.inertia_feedforward = 0.2;
+    cal.inertia_torque_rate = 300.0;
+    cal.shift_time_target = 2.0;
+    let mut tr = upshift_2_3(Phase::Inertia);
+    let (w_from, w_to) = ShiftControl::synchronous(&fb, &tr);
+    let dw = (w_to - w_from).abs();
+    let ratio = ShiftControl::ratio_of(&fb, tr.to);
+    let (q, peak) = (speed_trajectory::RAMP_SHARE, speed_trajectory::PEAK_RATIO);
+    let expected = (0.2 * peak * dw * ratio / (q * 300.0)).sqrt();
+    assert!((expected - 0.520).abs() < 0.002, "{expected}");
+    let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+    assert!((t - expected).abs() < 1e-12, "{t} vs {expected}");
+    // The rise it gives is the rate asked for.
+    let rise = 0.2 * peak / q * dw / (t * t) * ratio;
+    assert!((rise - 300.0).abs() < 1e-9, "{rise}");
+    // It must end by the target: the inertia phase started 0.3 s after the demand, so with
+    // the end phase (0.15 s) a target of 0.85 s leaves 0.4 s.
+    tr.time = 0.35;
+    tr.phase_time = 0.05;
+    cal.shift_time_target = 0.85;
+    let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+    assert!((t - 0.4).abs() < 1e-12, "{t}");
+    // A budget below the acceleration limit's time leaves that time; rate 0, no limit.
+    cal.shift_time_target = 0.5;
+    let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+    assert!((t - peak * 66.0 / 350.0).abs() < 1e-9, "{t}");
+    cal.shift_time_target = 2.0;
+    cal.inertia_torque_rate = 0.0;
+    let t = ShiftControl::trajectory_time(&fb, &tr, &cal);
+    assert!((t - peak * 66.0 / 350.0).abs() < 1e-9, "{t}");
+}
+
+#[test]
+fn upshift_torque_phase_lasts_the_output_torque_step_over_its_rate() {
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let mut tr = upshift_2_3(Phase::Torque);
+    // 300 N·m with the 20 % margin: 360 (2.14 − 1.48) = 237.6 N·m at 1600 N·m/s, 0.1485 s.
+    tr.reference_torque = 300.0;
+    let t = ShiftControl::torque_phase_time(&fb, &tr, &cal);
+    assert!((t - 360.0 * 0.66 / 1600.0).abs() < 1e-9, "{t}");
+    // 100 N·m: 0.0495 s, below the shortest phase; 1000 N·m: 0.495 s, above the longest.
+    tr.reference_torque = 100.0;
+    assert_eq!(
+        ShiftControl::torque_phase_time(&fb, &tr, &cal),
+        MIN_TORQUE_PHASE_TIME
+    );
+    tr.reference_torque = 1000.0;
+    assert_eq!(ShiftControl::torque_phase_time(&fb, &tr, &cal), 0.2);
+}
+
+#[test]
+fn upshift_torque_phase_hands_the_load_over_in_torque() {
+    // The oncoming and the off-going capacities commanded add up to the load with its margin
+    // at every step of the phase (the test map: capacity 1000 N·m/A above the 0.15 A kiss
+    // point; factors of 1: element torque = input torque), the share moving linearly.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let mut control = ShiftControl::new(Gear::Forward(2), &cal);
+    let mut tr = upshift_2_3(Phase::Torque);
+    tr.reference_torque = 300.0;
+    let (o, n) = (Element::B1.index(), Element::C3.index());
+    let capacity = |i: f64| 1000.0 * (i - 0.15).max(0.0);
+    let carried = 300.0 * 1.2;
+    let duration = ShiftControl::torque_phase_time(&fb, &tr, &cal);
+    let h = 1e-3;
+    let mut steps = 0;
+    while tr.phase == Phase::Torque {
+        tr.phase_time += h;
+        control.upshift(&mut tr, &fb, &cal, h);
+        if tr.phase != Phase::Torque {
+            break;
+        }
+        let y = (tr.phase_time / duration).min(1.0);
+        let (on, off) = (capacity(control.currents[n]), capacity(control.currents[o]));
+        assert!((on - carried * y).abs() < 1e-6, "oncoming {on} at y = {y}");
+        assert!(
+            (off - carried * (1.0 - y)).abs() < 1e-6,
+            "off-going {off} at y = {y}"
+        );
+        steps += 1;
+    }
+    assert_eq!(tr.phase, Phase::Inertia);
+    assert_eq!(steps, (duration / h).round() as usize - 1);
+}
+
+#[test]
+fn waiting_element_lands_when_its_pressure_rises_from_its_lowest() {
+    // After the pulse the chamber pressure falls to the stroking level (1.06 bar), then
+    // rises once the piston is on the plates: landed at 3000 Pa above the lowest, not on
+    // the fall; the absolute threshold still ends the wait on its own.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let n = Element::B2.index();
+    let mut tr = kickdown(0.0);
+    let pressures = [
+        1.25e5, 1.15e5, 1.07e5, 1.06e5, 1.06e5, 1.075e5, 1.09e5, 1.2e5,
+    ];
+    let landed: Vec<bool> = pressures
+        .iter()
+        .map(|&p| ShiftControl::landed(&mut tr, &feedback(&maps, &factors, p, 214.0), n, &cal))
+        .collect();
+    assert_eq!(
+        landed,
+        [false, false, false, false, false, false, true, true]
+    );
+    let mut fresh = kickdown(0.0);
+    fresh.min_pressure = f64::INFINITY;
+    assert!(ShiftControl::landed(
+        &mut fresh,
+        &feedback(&maps, &factors, 1.3e5, 214.0),
+        n,
+        &cal
+    ));
+}
+
+#[test]
+fn the_trajectory_must_end_before_the_timeout() {
+    let mut cal = calibration();
+    assert!(cal.validate("").is_ok());
+    cal.inertia_phase_time = cal.inertia_phase_timeout;
+    let e = cal.validate("gearbox.").unwrap_err();
+    assert!(e.contains("gearbox.shift.inertiaPhaseTime"), "{e}");
+}
+
+#[test]
+fn eased_ramp_keeps_the_rate_and_eases_its_ends() {
+    let (ramp, ease) = (0.1, 0.03);
+    assert_eq!(eased_ramp(0.0, ramp, ease), 0.0);
+    assert!((eased_ramp(ramp + ease, ramp, ease) - 1.0).abs() < 1e-15);
+    assert!((eased_ramp(0.5 * (ramp + ease), ramp, ease) - 0.5).abs() < 1e-15);
+    // Continuous where the ease meets the linear part, and the rate there is 1/ramp.
+    let d = 1e-7;
+    for t in [ease, ramp] {
+        let (a, b) = (eased_ramp(t - d, ramp, ease), eased_ramp(t + d, ramp, ease));
+        assert!((b - a) / (2.0 * d) * ramp - 1.0 < 1e-6, "rate at {t}");
+        assert!(
+            (eased_ramp(t, ramp, ease) - 0.5 * (a + b)).abs() < 1e-9,
+            "jump at {t}"
+        );
+    }
+    // The rate starts and ends at zero and never exceeds 1/ramp.
+    let rate = |t: f64| (eased_ramp(t + d, ramp, ease) - eased_ramp(t - d, ramp, ease)) / (2.0 * d);
+    assert!(rate(d) * ramp < 1e-4 && rate(ramp + ease - d) * ramp < 1e-4);
+    let mut y_last = 0.0;
+    for k in 1..=1300 {
+        let t = k as f64 * 1e-4;
+        let y = eased_ramp(t, ramp, ease);
+        assert!(
+            y >= y_last && y - y_last <= 1e-4 / ramp * (1.0 + 1e-9),
+            "at {t}"
+        );
+        y_last = y;
+    }
+    // No ease: the linear ramp.
+    assert!((eased_ramp(0.04, ramp, 0.0) - 0.4).abs() < 1e-15);
+}
+
+#[test]
+fn smooth_step_starts_and_ends_flat() {
+    assert_eq!(smooth_step(0.0), 0.0);
+    assert_eq!(smooth_step(1.0), 1.0);
+    assert!((smooth_step(0.5) - 0.5).abs() < 1e-15);
+    assert_eq!(smooth_step_rate(0.0), 0.0);
+    assert_eq!(smooth_step_rate(1.0), 0.0);
+    assert!((smooth_step_rate(0.5) - 1.0).abs() < 1e-15);
+    // The rate is the derivative of the step over its steepest slope, 3/2.
+    let d = (smooth_step(0.3 + 1e-6) - smooth_step(0.3 - 1e-6)) / 2e-6;
+    assert!((d / 1.5 - smooth_step_rate(0.3)).abs() < 1e-6);
+}
+
+#[test]
+fn speed_control_stops_integrating_at_a_limit() {
+    let cal = calibration();
+    let mut integral = 0.0;
+    // A large positive error saturates at the upper limit: the integral must not grow.
+    for _ in 0..100 {
+        let u = speed_control(&mut integral, 100.0, 1e-3, 50.0, 0.0, 120.0, &cal);
+        assert_eq!(u, 120.0);
+    }
+    assert_eq!(integral, 0.0);
+    // Inside the limits: feedforward + Kp·e + Ki·∫e exactly.
+    let u = speed_control(&mut integral, 2.0, 1e-3, 50.0, 0.0, 120.0, &cal);
+    assert!((u - (50.0 + 5.0 * 2.0 + 50.0 * 2e-3)).abs() < 1e-12);
+}
+
+#[test]
+fn the_action_point_is_found_between_the_samples_and_bounds_the_kiss_point() {
+    // Capacity from 0.1523 A: between the samples at 0.150 and 0.155.
+    let m = CapacityMap::new(1.0, |i| 1000.0 * (i - 0.1523).max(0.0), 0.2);
+    assert!((m.action_current() - 0.1523).abs() <= 2e-6);
+    assert_eq!(m.kiss_current(), m.action_current());
+    assert_eq!(m.current_for(0.0), 0.0);
+    // The capacity rises from the action point: 1 N·m needs 1 mA more.
+    assert!((m.current_for(1.0) - 0.1533).abs() < 1e-4);
+    let m = CapacityMap::new(1.0, |i| 1000.0 * (i - 0.1523).max(0.0), 0.15);
+    assert_eq!(m.kiss_current(), 0.15);
+}
+
+/// Runs the fill of a 1 → 2 upshift (oncoming B1) with the chamber pressure `pressure(k)`
+/// at step k; returns (pulse steps, fill steps).
+fn run_fill(pressure: impl Fn(usize) -> f64) -> (usize, usize) {
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let mut c = ShiftControl::new(Gear::Forward(1), &cal);
+    let b1 = Element::B1.index();
+    let (mut pulse, mut fill) = (0, 0);
+    for k in 0..1000 {
+        let fb = feedback(&maps, &factors, pressure(k), 353.0);
+        c.step(Gear::Forward(2), &fb, &cal, 1e-3);
+        if c.step_phase != Phase::Fill {
+            break;
+        }
+        fill += 1;
+        if c.currents[b1] == cal.fill_pulse_current {
+            pulse += 1;
+        }
+    }
+    (pulse, fill)
+}
+
+#[test]
+fn fill_pulse_lasts_its_time_in_whole_steps() {
+    // No fill detected: 35 ms pulse, then the 80 ms hold, 115 steps of 1 ms.
+    assert_eq!(run_fill(|_| 0.0), (35, 115));
+}
+
+#[test]
+fn fill_ends_when_the_chamber_pressure_shows_the_piston_on_the_plates() {
+    // The pressure reaches the detection level at step 60 (in the hold): the fill phase
+    // ends with the step that reads it (the reading is of the step before).
+    let (pulse, fill) = run_fill(|k| if k >= 60 { 1.3e5 } else { 1.0e5 });
+    assert_eq!((pulse, fill), (35, 61));
+    // A pressure that is high during the pulse (the flow still pushing) does not end it.
+    let (pulse, fill) = run_fill(|k| if k < 35 { 5e5 } else { 1.0e5 });
+    assert_eq!((pulse, fill), (35, 115));
+}

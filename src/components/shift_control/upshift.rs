@@ -1,0 +1,200 @@
+//! Oncoming-controlled shifts: power-on and power-off upshifts and coast downshifts (fill,
+//! torque phase, inertia phase along the trapezoidal trajectory, end).
+
+use super::*;
+
+impl ShiftControl {
+    pub(super) fn upshift(
+        &mut self,
+        tr: &mut Transition,
+        fb: &Feedback,
+        cal: &ShiftCalibration,
+        h: f64,
+    ) -> bool {
+        let (off, on) = tr.swapped();
+        let (o, n) = (off.index(), on.index());
+        let t_ref = tr.reference_torque;
+        match tr.phase {
+            Phase::Fill => {
+                // The off-going pressure falls to just above what it must hold over the whole
+                // fill time: it still holds through the capacity a fill pulse may overshoot
+                // with (a detected fill ends the phase earlier; the torque phase releases it).
+                let fill_time = tr.pulse_time + cal.fill_hold_time;
+                self.currents[n] = Self::fill_current(tr, cal, h);
+                let off_target =
+                    Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
+                self.currents[o] = ramp(tr.start_current[o], off_target, tr.phase_time, fill_time);
+                // The fill adaptation times the landing (the chamber pressure rising from its
+                // stroke level); the torque phase waits for the pressure that shows capacity.
+                let after_pulse = tr.phase_time - 0.5 * h - h >= tr.pulse_time;
+                if tr.learns
+                    && tr.landing_delay.is_none()
+                    && after_pulse
+                    && Self::landed(tr, fb, n, cal)
+                {
+                    tr.landing_delay = Some(tr.time - tr.pulse_time);
+                }
+                if Self::fill_done(tr, fb, n, cal, h) {
+                    Self::next_phase(tr, Phase::Torque, &self.currents);
+                }
+            }
+            Phase::Torque => {
+                // The handover runs in torque, not in current: the oncoming capacity rises and
+                // the off-going one falls by the same share y of the load, each turned into a
+                // current through its own characteristic. (Ramped linearly in current instead,
+                // the oncoming element spent the first part of the ramp below its kiss point,
+                // carrying nothing, while the off-going capacity already fell: the input flared
+                // and the flare guard below rang against the valve lag, e.g. power-on 3 -> 4
+                // at 3/4 load from 1600 rpm: 22.4 m/s3.)
+                let tp = Self::torque_phase_time(fb, tr, cal);
+                let y = (tr.phase_time / tp).min(1.0);
+                let carried = Self::oncoming_load(tr) * (1.0 + cal.torque_margin);
+                // A power-off upshift (the input torque within `power_on_threshold` of zero)
+                // has no load to hand over: the oncoming element waits at its kiss point while
+                // the off-going one lets go, and the inertia phase's feedforward brings in the
+                // inertia torque from zero. Raised to the reference torque (at least
+                // `min_reference_torque`, all of it excess at zero load) or held at its fill
+                // current, it started the speed change as a step within the torque phase
+                // (power-on 1 -> 2 at zero net engine torque, low speed: 20.7 m/s3).
+                let light = !tr.power_on && tr.from.number() < tr.to.number();
+                self.currents[n] = if light {
+                    Self::controlled_current(fb, tr.to, on, 0.0)
+                } else {
+                    Self::controlled_current(fb, tr.to, on, carried * y).max(tr.start_current[n])
+                };
+                let release = Self::controlled_current(fb, tr.from, off, carried * (1.0 - y));
+                self.currents[o] = if y >= 1.0 { 0.0 } else { release };
+                // Flare guard: should the input run up past the old synchronous speed (the
+                // off-going element let go before the oncoming one carries the load), the
+                // off-going element keeps what the oncoming one has not yet taken plus the
+                // speed controller's correction.
+                let (w_from, _) = Self::synchronous(fb, tr);
+                let flare = Self::predicted_speed(fb, tr, cal) - w_from - cal.sync_speed_tolerance;
+                if tr.power_on && tr.from.number() < tr.to.number() && flare > 0.0 {
+                    let hold = t_ref * (1.0 - y) + cal.slip_control_gain * flare;
+                    let guard = Self::controlled_current(fb, tr.from, off, hold);
+                    self.currents[o] = self.currents[o].max(guard);
+                }
+                if tr.phase_time >= tp {
+                    Self::next_phase(tr, Phase::Inertia, &self.currents);
+                }
+            }
+            Phase::Inertia => {
+                self.currents[o] = 0.0;
+                // The input speed follows the eased trapezoid (`speed_trajectory`) from the old to
+                // the new synchronous speed; `dir` turns the error into "the oncoming element
+                // must transmit more".
+                let (w_from, w_to) = Self::synchronous(fb, tr);
+                let duration = Self::trajectory_time(fb, tr, cal);
+                let ease = cal.inertia_phase_ease_time;
+                let (pos, rate) = speed_trajectory::eased(tr.phase_time, duration, ease);
+                // Where the trajectory stands relative to its end (1 at the end).
+                let x = (tr.phase_time - ease) / duration;
+                let dir = if tr.from.number() < tr.to.number() {
+                    1.0
+                } else {
+                    -1.0
+                };
+                // The trajectory ends at synchronous with zero slope (a soft lock). Should the
+                // input still be off when it is over (a rising engine torque is a ramp the PI
+                // follows with a lag), the target moves on `sync_speed_tolerance` past
+                // synchronous within `PAST_END_TIME`, so that the slip goes through zero and
+                // the element locks.
+                let past_end = ((x - 1.0) * duration / PAST_END_TIME).clamp(0.0, 1.0);
+                // The target starts where the input is and fades that offset out along the
+                // trajectory. From the old synchronous speed, it met an input that the torque
+                // phase had left a little off it (a coast downshift's open elements drag it
+                // along): the controller first pulled the capacity back to the offset, then the
+                // trajectory's rise brought it back, a torque swing of some 30 N·m within 20 ms
+                // that rang the driveline (coast 3 -> 2 at 3/4 load, high speed, measured on the
+                // smooth step: 11.9 -> 9.9 m/s³).
+                let offset = *tr
+                    .trajectory_offset
+                    .get_or_insert(Self::predicted_speed(fb, tr, cal) - w_from);
+                let target = w_from + (w_to - w_from) * pos + offset * (1.0 - pos)
+                    - dir * cal.sync_speed_tolerance * smooth_step(past_end);
+                let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
+                // A power-on upshift asks the engine for a torque reduction (the spec's fraction
+                // of the reference torque, held through the phase); a coast shift has no engine
+                // torque to reduce.
+                let reduction = if tr.power_on && dir > 0.0 {
+                    cal.torque_reduction_fraction * t_ref
+                } else {
+                    0.0
+                };
+                // What the oncoming element carries besides the inertia torque: the engine
+                // torque in a power-on upshift (less the reduction), the engine's drag in a
+                // coast downshift (the element pulls the input up against it; without it in the
+                // feedforward the integral had to build it up, and the capacity fell at the
+                // start of the phase and rang the driveline), nothing in a power-off upshift,
+                // where the drag helps. It starts from the torque phase's margin, which fades
+                // along the trajectory rather than stepping off.
+                let load = if dir < 0.0 {
+                    Self::oncoming_load(tr)
+                } else if tr.power_on {
+                    t_ref
+                } else {
+                    0.0
+                };
+                // In an upshift the margin grows back once the trajectory is over without a lock
+                // (along `past_end`): an input lagging its trajectory crawled to synchronous with
+                // the oncoming capacity hardly above the load and locked without a margin, so the
+                // DMF's torque swing at the lock or a moving load (an HCU regenerating) slipped it
+                // again within 1–3 ms (WLTC: 2 of 135 transitions locked twice). In coast
+                // downshifts the same cost four shifts of the map (5 → 3 at high speed, by up to
+                // 1.1 m/s³).
+                let regrow = if dir > 0.0 {
+                    smooth_step(past_end)
+                } else {
+                    0.0
+                };
+                let carried = load * (1.0 + cal.torque_margin * (1.0 - pos + regrow)) - reduction;
+                // The inertia torque J·dω/dt of the target trajectory (its acceleration is
+                // `PEAK_RATIO` Δω / T on the flat): the oncoming element decelerates the input
+                // in an upshift and pulls it up in a coast downshift, whatever the load.
+                let inertia_torque = Self::inertia_torque(
+                    cal.inertia_feedforward,
+                    speed_trajectory::PEAK_RATIO,
+                    w_to - w_from,
+                    duration,
+                    rate,
+                );
+                // The load-scaled margin is the older estimate of the same torque: the
+                // feedforward takes the larger of the two (their sum over-drove the loaded
+                // power-on upshifts, which the margin alone was tuned for; the inertia term
+                // alone left the light loads, where the margin is small, to the controller).
+                let margin = cal.inertia_phase_margin * t_ref * rate;
+                let base = carried + reduction * rate + inertia_torque.max(margin);
+                let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
+                // Once the trajectory is over, an integral that an undershoot drove negative
+                // would hold the input off synchronous: the controller starts again from the
+                // feedforward.
+                if x >= 1.0 {
+                    tr.integral = tr.integral.max(0.0);
+                }
+                let mut u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
+                // Past the new synchronous speed (the input ran through it on its own, e.g. an
+                // engine dragging itself down in a power-off upshift) the oncoming element must
+                // carry the load to lock, whatever the trajectory says.
+                let past = -dir * (fb.input_speed - w_to);
+                if past >= 0.0 {
+                    u = u.max(t_ref * (1.0 + cal.torque_margin));
+                }
+                self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
+                // Driven on through synchronous by far more than the tolerance (a hybrid
+                // controller that cuts the engine and regenerates in the middle of the shift):
+                // lock it firmly.
+                if past > cal.sync_speed_tolerance {
+                    self.currents[n] = cal.hold_current;
+                }
+                self.torque_reduction_request = reduction;
+                if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
+                    self.torque_reduction_request = 0.0;
+                    Self::next_phase(tr, Phase::End, &self.currents);
+                }
+            }
+            Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
+        }
+        false
+    }
+}
