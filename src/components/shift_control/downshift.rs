@@ -108,19 +108,17 @@ impl ShiftControl {
             Phase::Inertia => {
                 tr.broke_away = true;
                 // The off-going element lets the engine run up along the smooth step to just
-                // above the new synchronous speed; the oncoming one waits at its kiss point.
-                let x = tr.phase_time / cal.inertia_phase_time;
+                // above the new synchronous speed (a coast upshift: lets the input fall to just
+                // below it); the oncoming one waits at its kiss point.
+                let duration = Self::release_time(fb, tr, cal, d);
+                let x = tr.phase_time / duration;
                 let target = w_from + (w_end - w_from) * smooth_step(x);
                 let predicted = Self::predicted_speed(fb, tr, cal);
-                // In a power-on downshift the error is also the input's run-on past the end:
-                // the demand can only come back at `downshift_torque_rate`, so the element
-                // must start to take torque back while the input still accelerates.
+                // The error is also the input's run-on past the end: the demand can only come
+                // back at `downshift_torque_rate`, so the element must start to take torque
+                // back while the input still accelerates (decelerates, in a coast upshift).
                 let e = d * (predicted - target);
-                let e = if d > 0.0 {
-                    e.max(fb.input_speed - w_end + Self::run_on(fb, tr, cal))
-                } else {
-                    e
-                };
+                let e = e.max(d * (fb.input_speed - w_end) + Self::run_on(fb, tr, cal, d));
                 // The off-going element holds back what the input's inertia torque along the
                 // trajectory (J times its acceleration, 1.5 Δω / T at the steepest point) does
                 // not need.
@@ -128,7 +126,7 @@ impl ShiftControl {
                     cal.inertia_feedforward_downshift,
                     SMOOTH_STEP_PEAK_RATIO,
                     w_end - w_from,
-                    cal.inertia_phase_time,
+                    duration,
                     smooth_step_rate(x),
                 );
                 let base = t_ref
@@ -229,6 +227,7 @@ impl ShiftControl {
                     };
                     let ff = carried * (1.0 - y);
                     let u = speed_control(&mut tr.integral, e, h, ff, 0.0, hi, cal);
+                    tr.offgoing_hold = u;
                     self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
                 } else {
                     // The oncoming element carries the load and brings the input down to
@@ -241,10 +240,25 @@ impl ShiftControl {
                         - d * cal.sync_slip_offset * smooth_step(s / cal.downshift_sync_time)
                         - d * cal.sync_speed_tolerance
                             * smooth_step(s / cal.downshift_sync_time - 1.0);
+                    // The off-going element, which held the input at the offset to the end of
+                    // the handover, lets go at `downshift_torque_rate` of output torque through
+                    // the old gear instead of at once: what it still carried there (its speed
+                    // controller's share beyond the feedforward) left the output in one step
+                    // (coast 1 -> 2 at 3/4 load from 1200 rpm: a swing of 0.35 m/s² in 10 ms
+                    // that rang the driveline at 25 Hz, 27 m/s³). The oncoming element's
+                    // feedforward is the load it does not yet carry.
+                    let fade = cal.downshift_torque_rate / Self::ratio_of(fb, tr.from) * h;
+                    tr.offgoing_hold = (tr.offgoing_hold - fade).max(0.0);
+                    let hold = tr.offgoing_hold;
                     let e = d * (Self::predicted_speed(fb, tr, cal) - target);
-                    let u = speed_control(&mut tr.integral, e, h, t_ref, 0.0, 2.0 * hi, cal);
+                    let ff = (t_ref - hold).max(0.0);
+                    let u = speed_control(&mut tr.integral, e, h, ff, 0.0, 2.0 * hi, cal);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
-                    self.currents[o] = 0.0;
+                    self.currents[o] = if hold > 0.0 {
+                        Self::controlled_current(fb, tr.from, off, hold)
+                    } else {
+                        0.0
+                    };
                 }
                 // Locked: the end phase gives the oncoming element at once the capacity to carry
                 // its share, so that it does not slip again.
@@ -257,18 +271,73 @@ impl ShiftControl {
         false
     }
 
-    /// Power-on downshifts: the speed [rad/s] the input still gains while its acceleration is
-    /// brought back to zero, the off-going element's demand rising at `downshift_torque_rate`
-    /// of output torque through the old gear: a²/(2·ȧ) with ȧ = rate / (r_from·J), J being
-    /// `inertia_run_on_downshift` (0: none). A trajectory the input cannot follow (a large
-    /// speed step at a high load, 2 -> 1 at high speed: 224 rad/s) leaves the controller at its
-    /// band's lower edge, the input accelerating at full release: once the predicted speed
-    /// reached the end, the rate-limited demand could no longer stop it, and the oncoming
-    /// element caught it at some 500 rad/s² (57.5 m/s³ on the default vehicle). Taking the
-    /// run-on as the speed error, the element takes torque back in time, near the time-optimal
-    /// rise under the rate limit.
-    pub(super) fn run_on(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
-        let a = tr.input_acceleration.max(0.0);
+    /// Duration of the off-going-controlled inertia phase's smooth step [s]:
+    /// `inertia_phase_time`, or longer where the element's torque could not follow it. Along the
+    /// smooth step the input's acceleration rises at most at 6 Δω / T², so the element's torque
+    /// must change at J·6 Δω / T² (J the input-side inertia, `inertia_run_on_downshift`), and its
+    /// demand moves at most at `downshift_torque_rate` of output torque through the old gear:
+    /// T ≥ √(6 J Δω |r_from| / rate). Shorter, the controller sat at its rate band's edge and
+    /// the input, lagging, overran the end (coast 1 -> 2 at 3/4 load from 1200 rpm on the
+    /// default vehicle: 78 rad/s, 0.25 s against the 0.63 s the rate allows, the input 60 rpm
+    /// past the new synchronous speed: 23.4 m/s³; with the off-going element's fade after the
+    /// handover, 9.8 m/s³ in 0.96 s). Lengthened only as far as the shift still ends by
+    /// `shift_time_target` from the demand, with the handover, the sync and the end to follow,
+    /// and only where the load alone can decelerate the input along it (a light load needs the
+    /// oncoming element's help at any length, and a longer trajectory only delayed its
+    /// arrival: coast 2 -> 3 at 1/4 load from 3000 rpm, 7.0 -> 11.8 m/s³). Coast upshifts only
+    /// (`d` < 0): kickdowns lengthened so measured 423 -> 422 of the map's 480, the 2 -> 1 at
+    /// full load from 1200 and 2000 rpm taking 1.7 s.
+    pub(super) fn release_time(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        d: f64,
+    ) -> f64 {
+        let plain = cal.inertia_phase_time;
+        let j = cal.inertia_run_on_downshift;
+        if d > 0.0 || j <= 0.0 {
+            return plain;
+        }
+        let (w_from, w_to) = Self::synchronous(fb, tr);
+        // The smooth step's acceleration rises at 6 Δω / T².
+        let need = 6.0 * j * (w_to - w_from).abs() * Self::ratio_of(fb, tr.from);
+        let rate_time = (need / cal.downshift_torque_rate).sqrt();
+        let started = tr.time - tr.phase_time;
+        let budget = cal.shift_time_target
+            - started
+            - cal.downshift_torque_phase_time
+            - cal.downshift_sync_time
+            - cal.end_time;
+        let time = rate_time.min(budget);
+        // The shortest smooth step the load alone can follow (its peak, 1.5 Δω / T, at T_in / J).
+        let free =
+            SMOOTH_STEP_PEAK_RATIO * j * (w_to - w_from).abs() / tr.measured_torque.max(1e-9);
+        if free > time {
+            return plain;
+        }
+        time.max(plain)
+    }
+
+    /// The speed [rad/s] the input still gains (in a coast upshift, `d` < 0: loses) while its
+    /// acceleration is brought back to zero, the off-going element's demand rising at
+    /// `downshift_torque_rate` of output torque through the old gear: a²/(2·ȧ) with
+    /// ȧ = rate / (r_from·J), J being `inertia_run_on_downshift` (0: none). A trajectory the
+    /// input cannot follow (a large speed step at a high load, 2 -> 1 at high speed:
+    /// 224 rad/s) leaves the controller at its band's lower edge, the input accelerating at
+    /// full release: once the predicted speed reached the end, the rate-limited demand could
+    /// no longer stop it, and the oncoming element caught it at some 500 rad/s² (57.5 m/s³ on
+    /// the default vehicle). Taking the run-on as the speed error, the element takes torque
+    /// back in time, near the time-optimal rise under the rate limit.
+    ///
+    /// In a coast upshift `a` counts at most the deceleration the load gives, T_in / J: beyond
+    /// it the oncoming element helps, and its help fades on its own before synchronous. The
+    /// whole deceleration taken as run-on held light loads back (coast 1 -> 2 at 1/4 load from
+    /// 2000 rpm: 9.8 -> 14.9 m/s³); capped, the 3/4 and full load from 2000 rpm went from
+    /// 21.1 and 28.8 m/s³ to 10.1 and 9.7.
+    pub(super) fn run_on(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration, d: f64) -> f64 {
+        let free = tr.measured_torque / cal.inertia_run_on_downshift.max(1e-9);
+        let a = (d * tr.input_acceleration).max(0.0);
+        let a = if d < 0.0 { a.min(free) } else { a };
         if cal.inertia_run_on_downshift <= 0.0 || a == 0.0 {
             return 0.0;
         }

@@ -138,6 +138,9 @@ struct Transition {
     /// step [N·m] (positive: the off-going element transmits it; negative: the oncoming helps),
     /// from which its rate limit starts.
     last_demand: f64,
+    /// Off-going-controlled shifts: the off-going element's demand at the last step of the
+    /// handover [N·m] (input torque), from which it fades out during the sync.
+    offgoing_hold: f64,
     /// Length of this shift's fill pulse [s]: `fill_pulse_time` plus the oncoming element's
     /// learned correction, less what the oil still in it makes unnecessary (`residual_time`).
     pulse_time: f64,
@@ -306,6 +309,7 @@ impl ShiftControl {
                 t.last_input_speed,
                 t.input_acceleration,
                 t.last_demand,
+                t.offgoing_hold,
                 t.measured_torque,
                 t.trajectory_offset.unwrap_or(0.0),
             ];
@@ -522,6 +526,7 @@ impl ShiftControl {
             input_acceleration: 0.0,
             last_demand: fb.drive_torque.abs().max(cal.min_reference_torque)
                 * (1.0 + cal.torque_margin),
+            offgoing_hold: 0.0,
             pulse_time: (cal.fill_pulse_time + correction - residual).max(0.0),
             learns,
             landing_delay: None,

@@ -93,6 +93,7 @@ fn kickdown(last: f64) -> Transition {
         last_input_speed: 0.0,
         input_acceleration: 0.0,
         last_demand: last,
+        offgoing_hold: 0.0,
         pulse_time: 0.035,
         learns: false,
         landing_delay: None,
@@ -360,7 +361,7 @@ fn a_kickdowns_input_running_on_past_synchronous_makes_the_off_going_element_tak
         tr.phase_time = 2.0 * cal.inertia_phase_time;
         tr.last_input_speed = 300.0;
         tr.input_acceleration = 500.0;
-        let run_on = ShiftControl::run_on(&fb, &tr, &cal);
+        let run_on = ShiftControl::run_on(&fb, &tr, &cal, 1.0);
         let mut c = ShiftControl::new(Gear::Forward(2), &cal);
         c.downshift(&mut tr, &fb, &cal, 1e-3);
         (run_on, tr.last_demand, cal)
@@ -402,6 +403,97 @@ fn a_coast_upshifts_handover_starts_the_off_going_share_from_its_last_demand() {
         b2 > map.current_for(39.0) && b2 < map.current_for(42.0),
         "{b2} A"
     );
+}
+
+/// A coast 1 -> 2 upshift (off-going B2, oncoming B1) in its inertia phase, the input torque
+/// `load` [N·m] backwards.
+fn coast_upshift_1_2(load: f64) -> Transition {
+    let mut tr = kickdown(load);
+    (tr.from, tr.to) = (Gear::Forward(1), Gear::Forward(2));
+    (tr.offgoing, tr.oncoming) = (Some(Element::B2), Some(Element::B1));
+    (tr.power_on, tr.reference_torque, tr.measured_torque) = (false, load, load);
+    tr
+}
+
+#[test]
+fn a_coast_upshifts_release_lasts_as_long_as_the_torque_rate_asks_within_the_target() {
+    // 1 -> 2 at 100 rad/s out: dw = (3.53 - 2.14) x 100 = 139 rad/s. With J = 0.4 kg.m2 the
+    // smooth step's torque changes at J 6 dw / T^2 through r_1 = 3.53: at 1600 N.m/s,
+    // T = sqrt(6 x 0.4 x 139 x 3.53 / 1600) = 0.858 s.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 353.0);
+    let mut cal = calibration();
+    cal.inertia_run_on_downshift = 0.4;
+    cal.shift_time_target = 2.0;
+    let rate_time = (6.0 * 0.4 * 139.0 * 3.53 / 1600.0_f64).sqrt();
+    let t = ShiftControl::release_time(&fb, &coast_upshift_1_2(200.0), &cal, -1.0);
+    assert!((t - rate_time).abs() < 1e-9, "{t} vs {rate_time}");
+    // Within the target: it ends by 0.85 s from the demand, with the handover (0.1 s), the
+    // sync (0.07 s) and the end (0.15 s) to follow: 0.53 s.
+    cal.shift_time_target = 0.85;
+    let t = ShiftControl::release_time(&fb, &coast_upshift_1_2(200.0), &cal, -1.0);
+    assert!((t - 0.53).abs() < 1e-9, "{t}");
+    // A load that cannot decelerate the input along it alone (1.5 J dw / 100 N.m = 0.83 s
+    // at the peak) keeps the plain time, as do kickdowns and J = 0.
+    let t = ShiftControl::release_time(&fb, &coast_upshift_1_2(100.0), &cal, -1.0);
+    assert_eq!(t, cal.inertia_phase_time);
+    assert_eq!(
+        ShiftControl::release_time(&fb, &kickdown(20.0), &cal, 1.0),
+        cal.inertia_phase_time
+    );
+    cal.inertia_run_on_downshift = 0.0;
+    let t = ShiftControl::release_time(&fb, &coast_upshift_1_2(200.0), &cal, -1.0);
+    assert_eq!(t, cal.inertia_phase_time);
+}
+
+#[test]
+fn a_coast_upshifts_run_on_counts_only_the_deceleration_its_load_gives() {
+    // The input decelerating at 600 rad/s2 with the oncoming element's help, 100 N.m of load:
+    // once the help is gone the off-going element has only the load's 100 / 0.4 = 250 rad/s2
+    // to stop, run-on 250^2 / (2 x 1600 / (3.53 x 0.4)).
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 250.0);
+    let mut cal = calibration();
+    cal.inertia_run_on_downshift = 0.4;
+    let mut tr = coast_upshift_1_2(100.0);
+    tr.input_acceleration = -600.0;
+    let jerk = 1600.0 / (3.53 * 0.4);
+    let run_on = ShiftControl::run_on(&fb, &tr, &cal, -1.0);
+    assert!(
+        (run_on - 250.0_f64.powi(2) / (2.0 * jerk)).abs() < 1e-9,
+        "{run_on}"
+    );
+    // Accelerating, it does not run on.
+    tr.input_acceleration = 600.0;
+    assert_eq!(ShiftControl::run_on(&fb, &tr, &cal, -1.0), 0.0);
+}
+
+#[test]
+fn after_the_handover_the_off_going_element_lets_go_at_the_torque_rate() {
+    // Coast 1 -> 2 past its handover, B2 still holding 50 N.m: each 1 ms step it lets go of
+    // 1600 / 3.53 x 1e-3 = 0.453 N.m of input torque (1.6 N.m of output torque) instead of
+    // opening at once, and the oncoming B1's feedforward is the rest of the load.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0 - cal.sync_slip_offset);
+    let mut tr = coast_upshift_1_2(100.0);
+    (tr.phase, tr.phase_time, tr.offgoing_hold) = (Phase::Torque, 0.5, 50.0);
+    let mut c = ShiftControl::new(Gear::Forward(1), &cal);
+    c.downshift(&mut tr, &fb, &cal, 1e-3);
+    let step = 1600.0 / RATIOS[0] * 1e-3;
+    assert!(
+        (tr.offgoing_hold - (50.0 - step)).abs() < 1e-9,
+        "{}",
+        tr.offgoing_hold
+    );
+    let b2 = Element::B2.index();
+    let expected = maps[b2].current_for(50.0 - step);
+    assert!((c.currents[b2] - expected).abs() < 1e-9, "{:?}", c.currents);
+    // 50 N.m take 110 steps: then it is open.
+    for _ in 0..111 {
+        c.downshift(&mut tr, &fb, &cal, 1e-3);
+    }
+    assert_eq!(tr.offgoing_hold, 0.0);
+    assert_eq!(c.currents[b2], 0.0);
 }
 
 #[test]
