@@ -852,7 +852,7 @@
       <Integer />
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="torqueReductionRequest" valueReference="192" description="Engine torque reduction asked during the inertia phase of an upshift" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torqueReductionRequest" valueReference="192" description="Engine torque reduction asked during the inertia phase of a power-on upshift; negative: a torque increase asked of the input's torque source during the inertia phase of a coast downshift (shift.inertiaCoastDownshiftAssist)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 193 -->
@@ -1196,8 +1196,12 @@
       <Real unit="s" min="0.0" max="5.0" start="0.85"/>
     </ScalarVariable>
     <!-- 288 -->
-    <ScalarVariable name="shift.inertiaRunOnDownshift" valueReference="288" description="Power-on downshifts: the input-side inertia (engine, damper, input shafts) with which the off-going element's speed control foresees the input's run-on, the speed it still gains while its acceleration is brought back to zero with the demand rising at shift.downshiftTorqueRate; the element takes torque back as soon as that run-on would carry the input past the new synchronous speed (plus shift.syncSlipOffset), so that the input reaches it without the acceleration a trajectory it could not follow left it (0: no run-on guard, the look-ahead alone) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="shift.inertiaRunOnDownshift" valueReference="288" description="Power-on downshifts and coast upshifts (off-going-controlled): the input-side inertia (engine, damper, input shafts) with which the off-going element's speed control foresees the input's run-on, the speed it still gains (a coast upshift: loses) while its acceleration is brought back to zero with the demand moving at shift.downshiftTorqueRate; the element takes torque back as soon as that run-on would carry the input past the new synchronous speed (plus shift.syncSlipOffset), so that the input reaches it without the acceleration a trajectory it could not follow left it (in a coast upshift counting at most the deceleration the load gives). In coast upshifts it also sizes the release: the trajectory lasts as long as its torque change at shift.downshiftTorqueRate asks, within shift.shiftTimeTarget, where the load alone can decelerate the input along it (0: no run-on guard, the look-ahead alone, and the plain shift.inertiaPhaseTime) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" min="0.0" max="100.0" start="0.4"/>
+    </ScalarVariable>
+    <!-- 289 -->
+    <ScalarVariable name="shift.inertiaCoastDownshiftAssist" valueReference="289" description="Coast downshifts (oncoming-controlled): the input-side inertia whose torque along the inertia phase's trajectory the gearbox asks of the torque source through a negative torqueReductionRequest (a torque increase of the engine or motor driving the input), so that the source rather than the vehicle, through the oncoming element, pulls the input up to the new synchronous speed and the braking torque at the wheels does not rise in the inertia phase (0: no torque increase asked; the oncoming element pulls the input up alone) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="100.0" start="0.25"/>
     </ScalarVariable>
   </ModelVariables>
 

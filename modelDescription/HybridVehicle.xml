@@ -1354,7 +1354,7 @@
       <Integer />
     </ScalarVariable>
     <!-- 300 -->
-    <ScalarVariable name="torqueReductionRequest" valueReference="300" description="Engine torque reduction asked by the gearbox during the inertia phase of an upshift" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torqueReductionRequest" valueReference="300" description="Engine torque reduction asked by the gearbox during the inertia phase of a power-on upshift (the torque increase a coast downshift asks, gearbox.shift.inertiaCoastDownshiftAssist, goes to the MG within the plant, added to mgTorqueRequest, and is not output here)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 301 -->
@@ -1862,8 +1862,12 @@
       <Real unit="s" min="0.0" max="5.0" start="0.85"/>
     </ScalarVariable>
     <!-- 498 -->
-    <ScalarVariable name="gearbox.shift.inertiaRunOnDownshift" valueReference="498" description="Power-on downshifts: the input-side inertia (engine, damper, input shafts) with which the off-going element's speed control foresees the input's run-on, the speed it still gains while its acceleration is brought back to zero with the demand rising at gearbox.shift.downshiftTorqueRate; the element takes torque back as soon as that run-on would carry the input past the new synchronous speed (plus gearbox.shift.syncSlipOffset), so that the input reaches it without the acceleration a trajectory it could not follow left it (0: no run-on guard, the look-ahead alone) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gearbox.shift.inertiaRunOnDownshift" valueReference="498" description="Power-on downshifts and coast upshifts (off-going-controlled): the input-side inertia (engine, damper, input shafts) with which the off-going element's speed control foresees the input's run-on, the speed it still gains (a coast upshift: loses) while its acceleration is brought back to zero with the demand moving at gearbox.shift.downshiftTorqueRate; the element takes torque back as soon as that run-on would carry the input past the new synchronous speed (plus gearbox.shift.syncSlipOffset), so that the input reaches it without the acceleration a trajectory it could not follow left it (in a coast upshift counting at most the deceleration the load gives). In coast upshifts it also sizes the release: the trajectory lasts as long as its torque change at gearbox.shift.downshiftTorqueRate asks, within gearbox.shift.shiftTimeTarget, where the load alone can decelerate the input along it (0: no run-on guard, the look-ahead alone, and the plain gearbox.shift.inertiaPhaseTime) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" min="0.0" max="100.0" start="0.4"/>
+    </ScalarVariable>
+    <!-- 499 -->
+    <ScalarVariable name="gearbox.shift.inertiaCoastDownshiftAssist" valueReference="499" description="Coast downshifts (oncoming-controlled): the input-side inertia whose torque along the inertia phase's trajectory the gearbox asks of the torque source added to the MG torque within the plant (mgTorqueRequest plus it, within the MG's limits: it recuperates less or drives), so that the source rather than the vehicle, through the oncoming element, pulls the input up to the new synchronous speed and the braking torque at the wheels does not rise in the inertia phase (0: no torque increase asked; the oncoming element pulls the input up alone) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="100.0" start="0.25"/>
     </ScalarVariable>
   </ModelVariables>
 

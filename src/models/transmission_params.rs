@@ -101,6 +101,7 @@ macro_rules! read_shift_settings {
                 inertia_torque_rate: values.real(s::INERTIA_TORQUE_RATE),
                 shift_time_target: values.real(s::SHIFT_TIME_TARGET),
                 inertia_run_on_downshift: values.real(s::INERTIA_RUN_ON_DOWNSHIFT),
+                inertia_coast_downshift_assist: values.real(s::INERTIA_COAST_DOWNSHIFT_ASSIST),
                 fill_adaptation_gain: values.real(s::FILL_ADAPTATION_GAIN),
                 fill_landing_delay: values.real(s::FILL_LANDING_DELAY),
                 fill_adaptation_range: values.real(s::FILL_ADAPTATION_RANGE),

@@ -210,6 +210,40 @@ def test_rig_replays_a_shift_with_the_set_tunables(hv_fmu, vehicle_params):
         rig.close()
 
 
+def test_a_coast_downshift_takes_its_inertia_torque_from_the_mg(hv_fmu, vehicle_params):
+    """Coast 2 -> 1 at 3/4 coast load from 2000 rpm: pulled up by the oncoming element alone
+    (shift.inertiaCoastDownshiftAssist 0) the input's inertia torque reached the wheels and the
+    rear tyres broke away (some 46 m/s3); with the default assist the gearbox asks its MG for it
+    within the plant: the MG's torque rises above the controller's request while the output
+    torqueReductionRequest (the engine's part) stays >= 0, and the peak jerk falls by more than
+    half."""
+    case = ShiftCase(ShiftKind.COAST_DOWN, 2, 1, 0.75, "medium")
+    rig = HybridRig(hv_fmu, vehicle_params)
+    try:
+        alone = rig.shift(case, {"gearbox.shift.inertiaCoastDownshiftAssist": 0.0})
+        assisted = rig.shift(case)
+        assert alone["completed"] and assisted["completed"] and assisted["locks"] == 1
+        assert assisted["lastShiftPeakJerk"] < 0.5 * alone["lastShiftPeakJerk"], (
+            assisted["lastShiftPeakJerk"], alone["lastShiftPeakJerk"])
+        # Stepped by hand: the MG gives more than it is asked for, the reduction output does not
+        # go negative.
+        p = rig.prepare(case)
+        rig.fmu.setFMUstate(p.state)
+        rig.set(rig.default_tunables())
+        rig.set({"gearDemand": case.to_gear})
+        request = rig.get("mgTorqueRequest")
+        t, extra, lowest = p.time, 0.0, 0.0
+        for _ in range(100):
+            rig.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
+            t = round(t + 0.01, 9)
+            extra = max(extra, rig.get("mgTorque") - request)
+            lowest = min(lowest, rig.get("torqueReductionRequest"))
+        assert extra > 5.0, extra
+        assert lowest >= 0.0, lowest
+    finally:
+        rig.close()
+
+
 @pytest.mark.parametrize("tuned", [{"gearbox.shift.fillPulseTime": 0.0355},
                                    {"gearbox.shift.slipControlLookAhead": 0.046}],
                          ids=["fillPulseTime", "slipControlLookAhead"])

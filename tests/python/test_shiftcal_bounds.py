@@ -5,7 +5,8 @@ target is physically out of reach, with the numbers").
   under a grip cap (a trapezoid), the shortest duration D = 2 sqrt(A / J).
 * Three shifts worked by hand from the FMU's default parameters (efficiencies set to 1 and the
   jerk filter off, so that each bound is the root of one quadratic): a power-on upshift 2 -> 3,
-  a kickdown 3 -> 2 and a coast downshift 4 -> 3 at stated operating points, within 0.1 %.
+  a kickdown 3 -> 2 and a coast downshift 4 -> 3 at stated operating points, within 0.1 % (the
+  coast downshift with and without the MG's torque increase).
 * A bound must be a lower bound: on a fresh run of map shifts (the ones closest to their bound
   and the ones with the largest bounds of the 2026-12-20 map), no measured peak jerk is below
   the bound at the duration that shift took. A shift that beat it would prove the model wrong.
@@ -152,8 +153,13 @@ def test_hand_coast_downshift_4_3(lossless):
     # (63.959 - 14.3443 x 0.87502) / 1.036764) = 49.585 rad/s; A = 0.12708 m/s; s = -1:
     # e_s = -0.07502, e_e = -0.03103. Both below the level: the tent's area is p^2 / J with
     # p = (J + e_s + e_e) / 2: (J - 0.10605)^2 = 4 J A -> J^2 - 0.72042 J + 0.011246 = 0
-    # -> J = 0.70446 m/s3.
-    assert _bound(lossless, ShiftKind.COAST_DOWN, 4, 3, -40.0, 200.0, -0.8) == pytest.approx(0.70446, rel=1e-3)
+    # -> J = 0.70446 m/s3 for the element pulling the input up alone.
+    alone = bounds.Pulse(area=0.12708, start=-0.07502, end=-0.03103)
+    assert bounds.min_jerk(alone, 1.0, 0.0) == pytest.approx(0.70446, rel=1e-3)
+    # But the MG may give the inertia torque (bounds item 2, shift.inertiaCoastDownshiftAssist):
+    # A = 0, and what remains is the slope that joins the levels within 1 s, |e_e - e_s| / D =
+    # 0.04399 m/s3.
+    assert _bound(lossless, ShiftKind.COAST_DOWN, 4, 3, -40.0, 200.0, -0.8) == pytest.approx(0.04399, rel=1e-3)
 
 
 def test_duration_bound_inverts_the_jerk_bound(lossless):

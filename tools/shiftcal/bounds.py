@@ -28,8 +28,15 @@ bound proves the bound wrong, :mod:`tests/python/test_shiftcal_bounds.py`):
    inputPgs.carrierInertia`` (0.39 kg m2 by default). The gearbox members that also change
    speed are left out (a smaller J_in: a lower bound). The DMF spring is taken as stiff
    (approximation: its 13 Hz mode is short against an inertia phase of 0.3 s or more).
-2. **Input torque** ``T_in = iceTorque + mgTorque`` (the block), constant through the shift: the
-   map's rig holds both requests and does not act on ``torqueReductionRequest``.
+2. **Input torque** ``T_in = iceTorque + mgTorque`` (the block), constant through the shift
+   except where the gearbox asks for a change: in a power-on upshift the rig reduces the engine's
+   torque by ``torqueReductionRequest`` (that only moves the level the element passes), and in a
+   coast downshift (the input speeding up with ``T_in <= 0``) the HybridVehicle's MG adds the
+   torque increase its gearbox asks for (``gearbox.shift.inertiaCoastDownshiftAssist``). A source that
+   can speed the input up itself need not take ``J_in dw/dt`` from the vehicle: for those
+   shifts any calibration may leave the inertia pulse to the MG, so the bound takes its area as
+   0 (only the change of level from ``a0`` to ``a1`` remains; the MG's own limits are left out:
+   a lower bound).
 3. **Which element controls** the inertia phase (the one that slips with torque towards the new
    speed), from the direction of the speed change and the sign of T_in (not the case's label:
    at zero load the map's "power-on" downshift runs with the engine's drag and is a coast
@@ -99,11 +106,12 @@ The tent needs J >= 0.93 m/s3 to hold A within 1.0 s (filter included), and at 1
 shift could be as short as 0.285 s. Measured with the default calibration: 25.8 m/s3 in
 0.746 s, a control shortfall by a factor 28.
 
-What the bounds say about the map (2026-12-20, default vehicle and calibration): the largest
-jerk bound within 1.0 s is 4.3 m/s3 (coast 2->1 at full coast load, high speed) and the longest
-part-load duration bound within 10 m/s3 is 0.575 s (kickdown 2->1 at 0.25 load, high speed):
-no part-load shift is beyond the derived limit; its failures are control shortfalls. The
-closest any measured shift comes to its bound is 3.2 x (kickdown 4->2 at 0.75 load, high).
+What the bounds say about the map (2026-12-21, tenth session, default vehicle and calibration):
+the largest jerk bound within 1.0 s is 4.2 m/s3 (kickdown 2->1 at full load, high speed; the
+coast downshifts, whose inertia torque may come from the MG, at most 0.59) and the longest
+part-load duration bound within 10 m/s3 is 0.575 s (kickdown 2->1 at 0.25 load, high speed): no
+part-load shift is beyond the derived limit; its failures are control shortfalls. The closest
+any measured shift comes to its bound is 2.2 x (kickdown 4->2 at full load, high speed).
 """
 
 from __future__ import annotations
@@ -327,11 +335,13 @@ def pulses(case: ShiftCase, d: Driveline, op: OperatingPoint, duration: float) -
             knee = (op.input_torque * r_c * d.efficiency * fd_r / d.out_mass
                     if r_to > r_from and r_c == r_from else math.inf)
             beyond = r_from / r_to if math.isfinite(knee) else 1.0
+            # item 2: a coast downshift's inertia torque may come from the MG instead
+            assisted = r_to > r_from and op.input_torque <= 0.0
             for t_i in (0.0, duration):
                 dw = (abs(d0) + sigma * r_to * fd_r * a_n * t_i) / (1.0 + r_to * fd_r * c)
                 dw = max(dw, 0.0)
-                out.append(Pulse(area=c * dw, start=s * (op.acceleration - a_n), end=s * (a1 - a_n),
-                                 cap=cap, knee=knee, beyond=beyond))
+                out.append(Pulse(area=0.0 if assisted else c * dw, start=s * (op.acceleration - a_n),
+                                 end=s * (a1 - a_n), cap=cap, knee=knee, beyond=beyond))
     return out
 
 

@@ -8,11 +8,14 @@ A case is one shift from a steady operating point of the HybridVehicle:
   2-4, 3-5, 4-6 (up and down, so 6->4, 5->3, 4->2 as well);
 * **load** ``0 .. 1``: power-on, the net engine torque as a fraction of the engine's full-load
   torque at that speed (at 0 the engine fires at zero net torque, see :mod:`shiftcal.rig`; the
-  gearbox's torque reduction is taken off during the shift); coast, the engine in fuel cut and the motor-generator braking so that
-  the gearbox input sees ``load`` times the full-load engine torque backwards (the MG is the
-  sun of the input planetary set: its torque reaches the carrier ``1 + z`` times larger and the
-  engine's ``(1 + z) / z`` times, so the MG torque is ``-load * T_full / z``; at 0, fuel cut
-  only: the input sees the engine's drag, a different operating point from power-on at 0);
+  gearbox's torque reduction is taken off during the shift); coast, the engine in fuel cut and
+  the motor-generator braking with ``load * T_full / z`` (``T_full`` the engine's full-load
+  torque at that speed, ``z`` the input planetary set's ring over sun teeth, 2.39 on the
+  default vehicle), within its torque and power limits. K0 is closed, so the set turns as one
+  block and the gearbox input sees the MG's and the engine's drag torques added: at full coast
+  load some 0.42 ``T_full`` plus the drag, not ``T_full`` (an MG of 240 N m and 42 kW could
+  not brake with the engine's full-load torque at most of the map's speeds). At 0, fuel cut
+  only: the input sees the engine's drag, a different operating point from power-on at 0;
 * **speed level**: the engine speed in the *higher* gear of the pair (the lower engine speed),
   low 1200 rpm, medium 2000 rpm, high 3000 rpm, so that the other gear stays below the engine's
   speed limit for every pair (3000 rpm x the largest step 2->4, 1.85, is 5550 rpm).

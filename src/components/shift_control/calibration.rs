@@ -86,6 +86,9 @@ pub struct ShiftCalibration {
     /// control foresees the input's run-on while its torque comes back (see `run_on`)
     /// [kg·m²] (0: no run-on guard).
     pub inertia_run_on_downshift: f64,
+    /// Coast downshifts: the input-side inertia whose torque along the trajectory the control
+    /// asks of the torque source, as a negative `torque_reduction_request` [kg·m²] (0: none).
+    pub inertia_coast_downshift_assist: f64,
     /// Fill adaptation: change of an element's learned pulse correction per second of error
     /// in its landing delay (0: no adaptation) [s/s].
     pub fill_adaptation_gain: f64,

@@ -39,6 +39,7 @@ fn calibration() -> ShiftCalibration {
         inertia_torque_rate: 0.0,
         shift_time_target: 0.85,
         inertia_run_on_downshift: 0.0,
+        inertia_coast_downshift_assist: 0.0,
         fill_adaptation_gain: 0.0,
         fill_landing_delay: 0.03,
         fill_adaptation_range: 0.01,
@@ -301,6 +302,42 @@ fn upshift_2_3(phase: Phase) -> Transition {
         power_on: true,
         ..kickdown(0.0)
     }
+}
+
+#[test]
+fn a_coast_downshift_asks_for_the_assist_inertias_torque_along_its_trajectory() {
+    // Coast 3 -> 2 (off-going C3, oncoming B1) halfway through its inertia phase: the gearbox
+    // asks for J_assist x the trajectory's acceleration as a torque increase (a negative
+    // reduction); a power-on upshift asks for its reduction only, whatever J_assist.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 150.0);
+    let mut cal = calibration();
+    cal.inertia_coast_downshift_assist = 0.25;
+    let mut tr = upshift_2_3(Phase::Inertia);
+    (tr.from, tr.to) = (Gear::Forward(3), Gear::Forward(2));
+    (tr.offgoing, tr.oncoming, tr.power_on) = (Some(Element::C3), Some(Element::B1), false);
+    let duration = ShiftControl::trajectory_time(&fb, &tr, &cal);
+    tr.phase_time = 0.5 * duration;
+    let (_, rate) = speed_trajectory::eased(tr.phase_time, duration, cal.inertia_phase_ease_time);
+    let dw = (RATIOS[1] - RATIOS[2]) * 100.0;
+    let expected = 0.25 * speed_trajectory::PEAK_RATIO * dw / duration * rate;
+    let mut c = ShiftControl::new(Gear::Forward(3), &cal);
+    c.upshift(&mut tr.clone(), &fb, &cal, 1e-3);
+    assert!(rate > 0.99, "{rate}");
+    assert!(
+        (c.torque_reduction_request + expected).abs() < 1e-9,
+        "{} vs -{expected}",
+        c.torque_reduction_request
+    );
+    cal.inertia_coast_downshift_assist = 0.0;
+    c.upshift(&mut tr.clone(), &fb, &cal, 1e-3);
+    assert_eq!(c.torque_reduction_request, 0.0);
+    cal.inertia_coast_downshift_assist = 0.25;
+    let mut up = upshift_2_3(Phase::Inertia);
+    up.phase_time = 0.1;
+    c.upshift(&mut up, &fb, &cal, 1e-3);
+    let reduction = cal.torque_reduction_fraction * up.reference_torque;
+    assert!((c.torque_reduction_request - reduction).abs() < 1e-9);
 }
 
 #[test]

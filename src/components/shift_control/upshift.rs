@@ -116,7 +116,7 @@ impl ShiftControl {
                 let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
                 // A power-on upshift asks the engine for a torque reduction (the spec's fraction
                 // of the reference torque, held through the phase); a coast shift has no engine
-                // torque to reduce.
+                // torque to reduce (a coast downshift asks for a torque increase instead, below).
                 let reduction = if tr.power_on && dir > 0.0 {
                     cal.torque_reduction_fraction * t_ref
                 } else {
@@ -164,7 +164,39 @@ impl ShiftControl {
                 // power-on upshifts, which the margin alone was tuned for; the inertia term
                 // alone left the light loads, where the margin is small, to the controller).
                 let margin = cal.inertia_phase_margin * t_ref * rate;
-                let base = carried + reduction * rate + inertia_torque.max(margin);
+                // A coast downshift asks the torque source (in a hybrid the MG) for the inertia
+                // torque of `inertia_coast_downshift_assist` along the trajectory, as a negative
+                // torque reduction: then the source, not the vehicle through the oncoming
+                // element, pulls the input up, and the braking torque at the wheels hardly rises
+                // in the inertia phase. Pulled by the element alone, a coast downshift into a low
+                // gear at a high regenerative load drove the rear tyres past their grip (2 -> 1
+                // at 3/4 load from 2000 rpm: 7.1 kN against the 6.4 kN they slide at, 45.8 m/s³
+                // as they broke away; assisted with 0.25 kg·m², 13.1 m/s³).
+                let assist = if dir < 0.0 {
+                    Self::inertia_torque(
+                        cal.inertia_coast_downshift_assist,
+                        speed_trajectory::PEAK_RATIO,
+                        w_to - w_from,
+                        duration,
+                        rate,
+                    )
+                } else {
+                    0.0
+                };
+                // The element's inertia feedforward keeps the share of the input-side inertia
+                // (`inertia_run_on_downshift`) the source does not take. Kept whole, it
+                // over-drove the element, the controller's integral took it back, and as the
+                // assist faded at the trajectory's end the integral lagged: the input sagged
+                // below its target and the element caught it at the lock (HybridVehicle on the
+                // WLTC with the reference controller: 7 of 135 transitions locked twice). Taken
+                // off whole (the assist, not the share), the map fell from 423 to 415 of 480.
+                let share = if dir < 0.0 && cal.inertia_run_on_downshift > 0.0 {
+                    (1.0 - cal.inertia_coast_downshift_assist / cal.inertia_run_on_downshift)
+                        .clamp(0.0, 1.0)
+                } else {
+                    1.0
+                };
+                let base = carried + reduction * rate + share * inertia_torque.max(margin);
                 let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
                 // Once the trajectory is over, an integral that an undershoot drove negative
                 // would hold the input off synchronous: the controller starts again from the
@@ -187,7 +219,7 @@ impl ShiftControl {
                 if past > cal.sync_speed_tolerance {
                     self.currents[n] = cal.hold_current;
                 }
-                self.torque_reduction_request = reduction;
+                self.torque_reduction_request = reduction - assist;
                 if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
                     self.torque_reduction_request = 0.0;
                     Self::next_phase(tr, Phase::End, &self.currents);
