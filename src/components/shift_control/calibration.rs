@@ -82,12 +82,15 @@ pub struct ShiftCalibration {
     /// Upshifts and coast downshifts: time from the demand by which a trajectory lengthened
     /// for `inertia_torque_rate` ends, with its ease and the end phase [s].
     pub shift_time_target: f64,
-    /// Power-on downshifts: the input-side inertia with which the off-going element's speed
-    /// control foresees the input's run-on while its torque comes back (see `run_on`)
-    /// [kg·m²] (0: no run-on guard).
+    /// The input-side inertia the control assumes [kg·m²]: with it the off-going element's
+    /// speed control foresees the input's run-on while its torque comes back (power-on
+    /// downshifts and coast upshifts, see `run_on`; 0: no run-on guard), a coast upshift's
+    /// release is sized (`release_time`), and a coast downshift's oncoming element keeps the
+    /// share of its inertia feedforward that `inertia_coast_downshift_assist` does not take.
     pub inertia_run_on_downshift: f64,
     /// Coast downshifts: the input-side inertia whose torque along the trajectory the control
-    /// asks of the torque source, as a negative `torque_reduction_request` [kg·m²] (0: none).
+    /// asks of the torque source, as a negative `torque_reduction_request` [kg·m²] (0: none);
+    /// the oncoming element's inertia feedforward keeps 1 − this / `inertia_run_on_downshift`.
     pub inertia_coast_downshift_assist: f64,
     /// Fill adaptation: change of an element's learned pulse correction per second of error
     /// in its landing delay (0: no adaptation) [s/s].
