@@ -1262,7 +1262,7 @@
       <Real unit="s" min="0.001" max="5.0" start="0.2"/>
     </ScalarVariable>
     <!-- 277 -->
-    <ScalarVariable name="gearbox.shift.torqueMargin" valueReference="277" description="Torque phase: oncoming capacity at its end, as a fraction above the torque it must carry in the new gear (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gearbox.shift.torqueMargin" valueReference="277" description="Torque phase: oncoming capacity at its end, as a fraction above the torque it must carry in the new gear (a coast downshift's handover rises to a quarter of it half-way and ends at the load itself: there an element short of the load only lets the input lag, while in an upshift the engine would flare) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="5.0" start="0.2"/>
     </ScalarVariable>
     <!-- 278 -->

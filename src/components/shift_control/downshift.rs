@@ -186,7 +186,7 @@ impl ShiftControl {
                 // locked twice).
                 if fb.locked[n] {
                     Self::next_phase(tr, Phase::End, &self.currents);
-                    return self.end_phase(tr, fb, cal);
+                    return self.end_phase(tr, fb, cal, h);
                 }
                 if above || tr.phase_time >= cal.inertia_phase_timeout {
                     // The integral carries on: clearing it here would step the off-going
@@ -266,7 +266,7 @@ impl ShiftControl {
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
             }
-            Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
+            Phase::End | Phase::None => return self.end_phase(tr, fb, cal, h),
         }
         false
     }

@@ -721,7 +721,24 @@ impl ShiftControl {
 
     /// End phase: the off-going element open, the oncoming one ramps to the hold current from
     /// at least what carries its share of the load. Returns whether the shift is over.
-    fn end_phase(&mut self, tr: &Transition, fb: &Feedback, cal: &ShiftCalibration) -> bool {
+    /// The end phase: the oncoming element goes to its holding current, and a coast
+    /// downshift's assist (a negative `torque_reduction_request`) fades at
+    /// `downshift_torque_rate` of output torque through the new gear. Cut at the lock, the
+    /// torque source's step fell on an element whose capacity, lagging its current, had only
+    /// just carried the load: locked early (before the trajectory's end, where the assist is
+    /// still up) it slipped again (coast 3 -> 2 at 1/4 load from 1200 rpm with
+    /// `shift.slipControlGain` 1 and `shift.fillPulseTime` 0.038 s: locked twice).
+    fn end_phase(
+        &mut self,
+        tr: &Transition,
+        fb: &Feedback,
+        cal: &ShiftCalibration,
+        h: f64,
+    ) -> bool {
+        if self.torque_reduction_request < 0.0 {
+            let rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
+            self.torque_reduction_request = (self.torque_reduction_request + rate * h).min(0.0);
+        }
         let (off, on) = (
             tr.offgoing.expect("off-going"),
             tr.oncoming.expect("oncoming"),

@@ -340,6 +340,82 @@ fn a_coast_downshift_asks_for_the_assist_inertias_torque_along_its_trajectory() 
     assert!((c.torque_reduction_request - reduction).abs() < 1e-9);
 }
 
+/// A coast 3 -> 2 downshift (off-going C3, oncoming B1) in `phase`.
+fn coast_3_2(phase: Phase) -> Transition {
+    let mut tr = upshift_2_3(phase);
+    (tr.from, tr.to) = (Gear::Forward(3), Gear::Forward(2));
+    (tr.offgoing, tr.oncoming, tr.power_on) = (Some(Element::C3), Some(Element::B1), false);
+    tr
+}
+
+#[test]
+fn a_coast_downshifts_handover_ends_at_the_load_itself() {
+    // The oncoming element's share of the load rises with the margin at most a quarter of it
+    // (half-way) and carries exactly the load at the end; an upshift ends with the whole
+    // margin.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 150.0);
+    let oncoming_at = |mut tr: Transition, y: f64| {
+        let tp = ShiftControl::torque_phase_time(&fb, &tr, &cal);
+        tr.phase_time = y * tp;
+        let on = tr.oncoming.unwrap();
+        let mut c = ShiftControl::new(tr.from, &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        (c.currents[on.index()], tr.to, on)
+    };
+    let load = kickdown(0.0).measured_torque;
+    let m = cal.torque_margin;
+    for (y, share) in [(0.5, 0.5 * (1.0 + 0.5 * m)), (1.0, 1.0)] {
+        let (current, to, on) = oncoming_at(coast_3_2(Phase::Torque), y);
+        let expected = ShiftControl::controlled_current(&fb, to, on, load * share);
+        assert!(
+            (current - expected).abs() < 1e-12,
+            "y {y}: {current} vs {expected}"
+        );
+    }
+    let up = upshift_2_3(Phase::Torque);
+    let t_ref = up.reference_torque;
+    let (current, to, on) = oncoming_at(up, 1.0);
+    let expected = ShiftControl::controlled_current(&fb, to, on, t_ref * (1.0 + m));
+    assert!(
+        (current - expected).abs() < 1e-12,
+        "upshift: {current} vs {expected}"
+    );
+}
+
+#[test]
+fn a_reduction_ends_at_the_lock_and_an_assist_fades_at_the_torque_rate() {
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let mut cal = calibration();
+    cal.inertia_coast_downshift_assist = 0.25;
+    // Locked half-way through the inertia phase: the power-on upshift's reduction ends at once,
+    // the coast downshift's assist is still asked for in the end phase's first step.
+    let lock = |mut tr: Transition| {
+        let mut fb = feedback(&maps, &factors, 1e5, 150.0);
+        fb.locked[tr.oncoming.unwrap().index()] = true;
+        tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, &cal);
+        let mut c = ShiftControl::new(tr.from, &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        assert_eq!(tr.phase, Phase::End);
+        c.torque_reduction_request
+    };
+    assert_eq!(lock(upshift_2_3(Phase::Inertia)), 0.0);
+    assert!(lock(coast_3_2(Phase::Inertia)) < -1.0);
+    // In the end phase it moves to zero at downshift_torque_rate / |r_2| and stays there.
+    let fb = feedback(&maps, &factors, 1e5, 150.0);
+    let mut c = ShiftControl::new(Gear::Forward(3), &cal);
+    c.torque_reduction_request = -20.0;
+    let h = 1e-3;
+    let step = cal.downshift_torque_rate / RATIOS[1] * h;
+    let mut tr = coast_3_2(Phase::End);
+    c.upshift(&mut tr, &fb, &cal, h);
+    assert!((c.torque_reduction_request - (-20.0 + step)).abs() < 1e-12);
+    for _ in 0..100 {
+        c.upshift(&mut tr, &fb, &cal, h);
+    }
+    assert_eq!(c.torque_reduction_request, 0.0);
+}
+
 #[test]
 fn a_power_off_upshift_hands_over_no_load() {
     // 2 -> 3 in its torque phase, the oncoming C3 filled at 0.3 A: at zero input torque

@@ -48,7 +48,23 @@ impl ShiftControl {
                 // at 3/4 load from 1600 rpm: 22.4 m/s3.)
                 let tp = Self::torque_phase_time(fb, tr, cal);
                 let y = (tr.phase_time / tp).min(1.0);
-                let carried = Self::oncoming_load(tr) * (1.0 + cal.torque_margin);
+                let load = Self::oncoming_load(tr);
+                let carried = load * (1.0 + cal.torque_margin);
+                // A coast downshift hands over exactly the load: the margin rises and falls
+                // again along the handover (at most a quarter of it, half-way), so that the
+                // oncoming element carries the load and no more when the off-going one is gone.
+                // With the whole margin at the end, the excess began pulling the input up at
+                // once, while the inertia phase's trajectory starts with no acceleration: the
+                // speed controller took the excess back within some 20 ms, a swing of the
+                // braking torque at the wheels (coast 2 -> 1 at 3/4 load from 2000 rpm:
+                // 13.1 -> 11.2 m/s³). In a coast downshift an element short of the load only
+                // lets the input lag its trajectory, which the controller makes up; in an
+                // upshift the input would flare, so there the margin stays to the end.
+                let oncoming = if tr.from.number() > tr.to.number() {
+                    load * y * (1.0 + cal.torque_margin * (1.0 - y))
+                } else {
+                    carried * y
+                };
                 // A power-off upshift (the input torque within `power_on_threshold` of zero)
                 // has no load to hand over: the oncoming element waits at its kiss point while
                 // the off-going one lets go, and the inertia phase's feedforward brings in the
@@ -60,7 +76,7 @@ impl ShiftControl {
                 self.currents[n] = if light {
                     Self::controlled_current(fb, tr.to, on, 0.0)
                 } else {
-                    Self::controlled_current(fb, tr.to, on, carried * y).max(tr.start_current[n])
+                    Self::controlled_current(fb, tr.to, on, oncoming).max(tr.start_current[n])
                 };
                 let release = Self::controlled_current(fb, tr.from, off, carried * (1.0 - y));
                 self.currents[o] = if y >= 1.0 { 0.0 } else { release };
@@ -127,8 +143,9 @@ impl ShiftControl {
                 // coast downshift (the element pulls the input up against it; without it in the
                 // feedforward the integral had to build it up, and the capacity fell at the
                 // start of the phase and rang the driveline), nothing in a power-off upshift,
-                // where the drag helps. It starts from the torque phase's margin, which fades
-                // along the trajectory rather than stepping off.
+                // where the drag helps. In an upshift it starts from the torque phase's margin,
+                // which fades along the trajectory rather than stepping off; a coast downshift's
+                // handover ended at the load itself (above).
                 let load = if dir < 0.0 {
                     Self::oncoming_load(tr)
                 } else if tr.power_on {
@@ -148,7 +165,8 @@ impl ShiftControl {
                 } else {
                     0.0
                 };
-                let carried = load * (1.0 + cal.torque_margin * (1.0 - pos + regrow)) - reduction;
+                let fade = if dir > 0.0 { 1.0 - pos } else { 0.0 };
+                let carried = load * (1.0 + cal.torque_margin * (fade + regrow)) - reduction;
                 // The inertia torque J·dω/dt of the target trajectory (its acceleration is
                 // `PEAK_RATIO` Δω / T on the flat): the oncoming element decelerates the input
                 // in an upshift and pulls it up in a coast downshift, whatever the load.
@@ -221,11 +239,13 @@ impl ShiftControl {
                 }
                 self.torque_reduction_request = reduction - assist;
                 if fb.locked[n] || tr.phase_time >= cal.inertia_phase_timeout {
-                    self.torque_reduction_request = 0.0;
+                    // A reduction ends at the lock (the engine's torque response makes a ramp of
+                    // it); an assist fades in the end phase (below).
+                    self.torque_reduction_request = self.torque_reduction_request.min(0.0);
                     Self::next_phase(tr, Phase::End, &self.currents);
                 }
             }
-            Phase::End | Phase::None => return self.end_phase(tr, fb, cal),
+            Phase::End | Phase::None => return self.end_phase(tr, fb, cal, h),
         }
         false
     }
