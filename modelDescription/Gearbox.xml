@@ -1116,8 +1116,8 @@
       <Real unit="N.m" min="0.0" max="2000.0" start="180.0"/>
     </ScalarVariable>
     <!-- 268 -->
-    <ScalarVariable name="shift.downshiftTorqueRate" valueReference="268" description="Power-on downshifts: largest rate of the gearbox output torque while the oncoming element takes over (the handover lasts at least the step from the old gear's output torque to the new gear's over this rate, and at least shift.downshiftTorquePhaseTime; 1600 N.m/s is 7 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1600.0"/>
+    <ScalarVariable name="shift.downshiftTorqueRate" valueReference="268" description="Power-on downshifts: largest rate of the gearbox output torque while the oncoming element takes over (the handover lasts at least the step from the old gear's output torque to the new gear's over this rate, and at least shift.downshiftTorquePhaseTime; 1800 N.m/s is 8 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1800.0"/>
     </ScalarVariable>
     <!-- 269 -->
     <ScalarVariable name="shift.downshiftSyncTime" valueReference="269" description="Power-on downshifts: duration of the smooth step along which the oncoming element brings the input from shift.syncSlipOffset above the new synchronous speed down to it after the handover, so that it locks without a step in output torque (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">

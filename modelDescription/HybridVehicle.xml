@@ -1782,8 +1782,8 @@
       <Integer min="1" max="10" start="2"/>
     </ScalarVariable>
     <!-- 407 -->
-    <ScalarVariable name="gearbox.shift.downshiftTorqueRate" valueReference="408" description="Power-on downshifts: largest rate of the gearbox output torque while the oncoming element takes over (the handover lasts at least the step from the old gear's output torque to the new gear's over this rate, and at least gearbox.shift.downshiftTorquePhaseTime; 1600 N.m/s is 7 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1600.0"/>
+    <ScalarVariable name="gearbox.shift.downshiftTorqueRate" valueReference="408" description="Power-on downshifts: largest rate of the gearbox output torque while the oncoming element takes over (the handover lasts at least the step from the old gear's output torque to the new gear's over this rate, and at least gearbox.shift.downshiftTorquePhaseTime; 1800 N.m/s is 8 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="1.0" max="1000000.0" start="1800.0"/>
     </ScalarVariable>
     <!-- 408 -->
     <ScalarVariable name="gearbox.shift.downshiftSyncTime" valueReference="409" description="Power-on downshifts: duration of the smooth step along which the oncoming element brings the input from gearbox.shift.syncSlipOffset above the new synchronous speed down to it after the handover, so that it locks without a step in output torque (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">

@@ -117,7 +117,8 @@ impl ShiftControl {
                 // The error is also the input's run-on past the end: the demand can only come
                 // back at `downshift_torque_rate`, so the element must start to take torque
                 // back while the input still accelerates (decelerates, in a coast upshift).
-                let e = d * (predicted - target);
+                let ahead = Self::target_look_ahead(fb, tr, cal, smooth_step(x));
+                let e = d * (predicted - target - ahead);
                 let e = e.max(d * (fb.input_speed - w_end) + Self::run_on(fb, tr, cal, d));
                 // The off-going element holds back what the input's inertia torque along the
                 // trajectory (J times its acceleration, 1.5 Δω / T at the steepest point) does
@@ -210,7 +211,8 @@ impl ShiftControl {
                     // carries what the oncoming one does not yet take.
                     let y = eased_ramp(tr.phase_time, ramp_time, ease);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, t_ref * y);
-                    let e = d * (Self::predicted_speed(fb, tr, cal) - w_end);
+                    let ahead = Self::target_look_ahead(fb, tr, cal, 1.0);
+                    let e = d * (Self::predicted_speed(fb, tr, cal) - w_end - ahead);
                     // A coast upshift's input reaches synchronous still decelerating, the
                     // off-going element carrying the load less the input's inertia torque (coast
                     // 1 -> 2 at 3/4 load: 39 of 105 N·m): its share starts from what it carried
@@ -250,7 +252,8 @@ impl ShiftControl {
                     let fade = cal.downshift_torque_rate / Self::ratio_of(fb, tr.from) * h;
                     tr.offgoing_hold = (tr.offgoing_hold - fade).max(0.0);
                     let hold = tr.offgoing_hold;
-                    let e = d * (Self::predicted_speed(fb, tr, cal) - target);
+                    let ahead = Self::target_look_ahead(fb, tr, cal, 1.0);
+                    let e = d * (Self::predicted_speed(fb, tr, cal) - target - ahead);
                     let ff = (t_ref - hold).max(0.0);
                     let u = speed_control(&mut tr.integral, e, h, ff, 0.0, 2.0 * hi, cal);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
@@ -318,8 +321,10 @@ impl ShiftControl {
         time.max(plain)
     }
 
-    /// The speed [rad/s] the input still gains (in a coast upshift, `d` < 0: loses) while its
-    /// acceleration is brought back to zero, the off-going element's demand rising at
+    /// The speed [rad/s] the input still gains (in a coast upshift, `d` < 0: loses) on the new
+    /// synchronous speed while its acceleration relative to it ([`Self::slip_acceleration`]:
+    /// an input keeping pace with an accelerating vehicle does not run on) is brought back to
+    /// zero, the off-going element's demand rising at
     /// `downshift_torque_rate` of output torque through the old gear: a²/(2·ȧ) with
     /// ȧ = rate / (r_from·J), J being `inertia_run_on_downshift` (0: none). A trajectory the
     /// input cannot follow (a large speed step at a high load, 2 -> 1 at high speed:
@@ -336,7 +341,7 @@ impl ShiftControl {
     /// 21.1 and 28.8 m/s³ to 10.1 and 9.7.
     pub(super) fn run_on(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration, d: f64) -> f64 {
         let free = tr.measured_torque / cal.inertia_run_on_downshift.max(1e-9);
-        let a = (d * tr.input_acceleration).max(0.0);
+        let a = (d * Self::slip_acceleration(fb, tr)).max(0.0);
         let a = if d < 0.0 { a.min(free) } else { a };
         if cal.inertia_run_on_downshift <= 0.0 || a == 0.0 {
             return 0.0;
@@ -344,6 +349,36 @@ impl ShiftControl {
         let jerk = cal.downshift_torque_rate
             / (Self::ratio_of(fb, tr.from) * cal.inertia_run_on_downshift);
         a * a / (2.0 * jerk)
+    }
+
+    /// How far [rad/s] a target that rides on the synchronous speeds (`share` of the way from
+    /// the old gear's to the new gear's ratio) moves within `slip_control_look_ahead` with the
+    /// output's acceleration: the controller compares the input's predicted speed with the
+    /// target's. Compared with where the target is now, an input that only kept pace with an
+    /// accelerating vehicle looked ahead of it by the look-ahead times its acceleration (the
+    /// Gearbox rig's kickdown 2 -> 1 at 300 N·m from 1200 rpm: 0.05 s × 77 rad/s² = 3.9 rad/s,
+    /// more than the offset above synchronous): held that far below, it never reached the
+    /// handover and the inertia phase ran to `shift.inertiaPhaseTimeout`, 1.67 s.
+    pub(super) fn target_look_ahead(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        share: f64,
+    ) -> f64 {
+        let r = |g: Gear| g.driving_index().map_or(0.0, |i| fb.ratios[i]);
+        let ratio = r(tr.from) + (r(tr.to) - r(tr.from)) * share;
+        cal.slip_control_look_ahead * ratio * tr.output_acceleration
+    }
+
+    /// The input's acceleration relative to the new synchronous speed [rad/s²] (both filtered
+    /// over `ACCELERATION_FILTER`): what the run-on must bring to zero. (The input's own
+    /// acceleration counted also the vehicle's: a kickdown at full load on a light vehicle, the
+    /// Gearbox rig's 2 -> 1 at 300 N·m from 1200 rpm, held the input below its handover point
+    /// by the run-on of an input that only kept pace with the synchronous speed, and the
+    /// inertia phase ran to `shift.inertiaPhaseTimeout`: 1.67 s.)
+    pub(super) fn slip_acceleration(fb: &Feedback, tr: &Transition) -> f64 {
+        let r_to = tr.to.driving_index().map_or(0.0, |i| fb.ratios[i]);
+        tr.input_acceleration - r_to * tr.output_acceleration
     }
 
     /// The band [lo, hi] of the speed controller's demand in this step of a power-on downshift:

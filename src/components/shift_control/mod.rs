@@ -134,6 +134,10 @@ struct Transition {
     /// acts on the speed expected `slip_control_look_ahead` ahead.
     last_input_speed: f64,
     input_acceleration: f64,
+    /// Output speed at the last step [rad/s] and its rate, filtered alike [rad/s²]: the
+    /// synchronous speeds move with it.
+    last_output_speed: f64,
+    output_acceleration: f64,
     /// Power-on downshifts: input torque the speed controller asked of the elements at the last
     /// step [N·m] (positive: the off-going element transmits it; negative: the oncoming helps),
     /// from which its rate limit starts.
@@ -244,13 +248,18 @@ const FLARE_GUARD_GAIN: f64 = 20.0;
 /// Power-on downshifts (not their mirror image, the coast upshift: see `downshift`): the
 /// handover ramp's rate eases in and out over this time [s], a smooth step of the rate from
 /// zero to its constant value and back, instead of stepping at the ramp's start and end. The
-/// steps rang the tyre tread: on the default vehicle the 3 → 2 kickdown at part load (MG
-/// 120 N·m from 10 m/s) peaked at 11.95 m/s³ at the ramp's ends; eased over 20 ms, 9.83 m/s³
-/// (over 30 ms, 9.50 m/s³, but the Gearbox rig's power-on 2 → 1 at 100 N·m from 2000 rpm then
-/// takes 1.007 s, over the 1.0 s target). The peak rate stays the same, so the handover lasts
-/// this much longer; the default `shift.downshiftSyncTime`, 0.07 s (was 0.1 s), takes some of
-/// it back (3 ms on that 2 → 1).
-const HANDOVER_EASE_TIME: f64 = 0.02;
+/// steps rang the driveline's first mode (some 25 Hz on the default vehicle in second gear: the
+/// acceleration rose as a staircase of 40 ms steps, the jerk swinging between 0 and twice the
+/// ramp's). Eased over `e`, the jerk is a parabolic pulse whose spectrum has its first zero at
+/// about 1.43 / `e`: over 65 ms at 22 Hz, so the ramp hardly excites the mode, where the 20 ms
+/// of before (a zero at 71 Hz) took only part of the ringing away. On the shift map (with
+/// `shift.downshiftTorqueRate` 1800 N·m/s): 20 ms 435 of 480 shifts within every target (at
+/// 1600 N·m/s: 438), 50 ms 441, 57 ms 443, 65 ms 448, 80 ms 448; at 1600 N·m/s and 57 ms 441;
+/// at 65 ms, 1825 N·m/s 449, 1850 449, 1875 445, 1900 442 (from 1875 a coast 2 -> 3 at zero
+/// load locks twice).
+/// The peak rate stays the same, so the handover lasts this much longer; the quieter ramp is
+/// what lets the default rate rise from 1600 to 1800 N·m/s and take that back.
+const HANDOVER_EASE_TIME: f64 = 0.065;
 
 /// Upshifts and coast downshifts: time in which the target moves on `sync_speed_tolerance` past
 /// synchronous once the trajectory is over and the element has not locked [s]. Moved within
@@ -308,6 +317,8 @@ impl ShiftControl {
                 t.time,
                 t.last_input_speed,
                 t.input_acceleration,
+                t.last_output_speed,
+                t.output_acceleration,
                 t.last_demand,
                 t.offgoing_hold,
                 t.measured_torque,
@@ -416,6 +427,10 @@ impl ShiftControl {
         let a = (fb.input_speed - tr.last_input_speed) / h;
         tr.input_acceleration += (a - tr.input_acceleration) * (h / (h + ACCELERATION_FILTER));
         tr.last_input_speed = fb.input_speed;
+        let a_out = (fb.output_speed - tr.last_output_speed) / h;
+        tr.output_acceleration +=
+            (a_out - tr.output_acceleration) * (h / (h + ACCELERATION_FILTER));
+        tr.last_output_speed = fb.output_speed;
         self.step_phase = tr.phase;
         if let Some(on) = tr.oncoming.filter(|_| tr.recording) {
             // The pressure at the start of this step, while the step lies in the pulse.
@@ -524,6 +539,8 @@ impl ShiftControl {
             integral: 0.0,
             last_input_speed: fb.input_speed,
             input_acceleration: 0.0,
+            last_output_speed: fb.output_speed,
+            output_acceleration: 0.0,
             last_demand: fb.drive_torque.abs().max(cal.min_reference_torque)
                 * (1.0 + cal.torque_margin),
             offgoing_hold: 0.0,

@@ -93,6 +93,8 @@ fn kickdown(last: f64) -> Transition {
         integral: 0.0,
         last_input_speed: 0.0,
         input_acceleration: 0.0,
+        last_output_speed: 100.0,
+        output_acceleration: 0.0,
         last_demand: last,
         offgoing_hold: 0.0,
         pulse_time: 0.035,
@@ -579,6 +581,57 @@ fn a_coast_upshifts_run_on_counts_only_the_deceleration_its_load_gives() {
     // Accelerating, it does not run on.
     tr.input_acceleration = 600.0;
     assert_eq!(ShiftControl::run_on(&fb, &tr, &cal, -1.0), 0.0);
+}
+
+#[test]
+fn the_run_on_and_the_look_ahead_ride_on_the_accelerating_synchronous_speed() {
+    // A kickdown 2 -> 1 whose output accelerates at 50 rad/s2: the new synchronous speed moves
+    // at 3.53 x 50 = 176.5 rad/s2. An input at 200 rad/s2 gains only 23.5 rad/s2 on it and runs
+    // on by that (with J 0.4: 23.5^2 / (2 x 1600 / (2.14 x 0.4))); one keeping pace runs on by
+    // nothing. The target, riding on the synchronous speeds, moves the look-ahead (0.05 s) times
+    // the output acceleration times the ratio between the old and the new gear's.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 300.0);
+    let mut cal = calibration();
+    cal.inertia_run_on_downshift = 0.4;
+    let mut tr = kickdown(50.0);
+    tr.output_acceleration = 50.0;
+    tr.input_acceleration = 200.0;
+    let slip = 200.0 - RATIOS[0] * 50.0;
+    assert!((ShiftControl::slip_acceleration(&fb, &tr) - slip).abs() < 1e-9);
+    let jerk = 1600.0 / (RATIOS[1] * 0.4);
+    let run_on = ShiftControl::run_on(&fb, &tr, &cal, 1.0);
+    assert!(
+        (run_on - slip * slip / (2.0 * jerk)).abs() < 1e-9,
+        "{run_on}"
+    );
+    tr.input_acceleration = RATIOS[0] * 50.0;
+    assert!(ShiftControl::run_on(&fb, &tr, &cal, 1.0).abs() < 1e-9);
+    let ahead = |share: f64| ShiftControl::target_look_ahead(&fb, &tr, &cal, share);
+    assert!((ahead(0.0) - 0.05 * RATIOS[1] * 50.0).abs() < 1e-12);
+    assert!((ahead(1.0) - 0.05 * RATIOS[0] * 50.0).abs() < 1e-12);
+    assert!((ahead(0.5) - 0.05 * 0.5 * (RATIOS[0] + RATIOS[1]) * 50.0).abs() < 1e-12);
+    tr.output_acceleration = 0.0;
+    assert_eq!(ShiftControl::target_look_ahead(&fb, &tr, &cal, 1.0), 0.0);
+}
+
+#[test]
+fn the_control_filters_the_output_acceleration_like_the_inputs() {
+    // One 1 ms step with the output 0.05 rad/s faster (50 rad/s2): the filtered rate moves by
+    // h / (h + 10 ms) of it, as the input's does.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+    let mut fb = feedback(&maps, &factors, 1e5, 214.0);
+    c.step(Gear::Forward(1), &fb, &cal, 1e-3);
+    fb.output_speed += 0.05;
+    c.step(Gear::Forward(1), &fb, &cal, 1e-3);
+    let tr = c.transition.as_ref().expect("shifting");
+    let expected = 50.0 * 1e-3 / (1e-3 + ACCELERATION_FILTER);
+    assert!(
+        (tr.output_acceleration - expected).abs() < 1e-9,
+        "{}",
+        tr.output_acceleration
+    );
 }
 
 #[test]
