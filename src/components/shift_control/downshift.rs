@@ -351,25 +351,6 @@ impl ShiftControl {
         a * a / (2.0 * jerk)
     }
 
-    /// How far [rad/s] a target that rides on the synchronous speeds (`share` of the way from
-    /// the old gear's to the new gear's ratio) moves within `slip_control_look_ahead` with the
-    /// output's acceleration: the controller compares the input's predicted speed with the
-    /// target's. Compared with where the target is now, an input that only kept pace with an
-    /// accelerating vehicle looked ahead of it by the look-ahead times its acceleration (the
-    /// Gearbox rig's kickdown 2 -> 1 at 300 N·m from 1200 rpm: 0.05 s × 77 rad/s² = 3.9 rad/s,
-    /// more than the offset above synchronous): held that far below, it never reached the
-    /// handover and the inertia phase ran to `shift.inertiaPhaseTimeout`, 1.67 s.
-    pub(super) fn target_look_ahead(
-        fb: &Feedback,
-        tr: &Transition,
-        cal: &ShiftCalibration,
-        share: f64,
-    ) -> f64 {
-        let r = |g: Gear| g.driving_index().map_or(0.0, |i| fb.ratios[i]);
-        let ratio = r(tr.from) + (r(tr.to) - r(tr.from)) * share;
-        cal.slip_control_look_ahead * ratio * tr.output_acceleration
-    }
-
     /// The input's acceleration relative to the new synchronous speed [rad/s²] (both filtered
     /// over `ACCELERATION_FILTER`): what the run-on must bring to zero. (The input's own
     /// acceleration counted also the vehicle's: a kickdown at full load on a light vehicle, the

@@ -697,6 +697,30 @@ impl ShiftControl {
         fb.input_speed + cal.slip_control_look_ahead * tr.input_acceleration
     }
 
+    /// How far [rad/s] a target that rides on the synchronous speeds (`share` of the way from
+    /// the old gear's to the new gear's ratio) moves within `slip_control_look_ahead` with the
+    /// output's acceleration: the speed controllers compare the input's predicted speed with the
+    /// target's. Compared with where the target is now, an input that only kept pace with an
+    /// accelerating (decelerating) vehicle looked ahead of it by the look-ahead times its
+    /// acceleration:
+    /// - the Gearbox rig's kickdown 2 -> 1 at 300 N·m from 1200 rpm: 0.05 s × 77 rad/s² =
+    ///   3.9 rad/s, more than the offset above synchronous; held that far below, the input never
+    ///   reached the handover and the inertia phase ran to `shift.inertiaPhaseTimeout`, 1.67 s;
+    /// - a coast downshift at a high regenerative load, the vehicle braking at some 2.5 m/s²: the
+    ///   input ran that far ahead of its trajectory and locked before the trajectory's soft end,
+    ///   still accelerating on the synchronous speed (2 -> 1 at 3/4 load from 1200 rpm:
+    ///   11.2 -> 7.2 m/s³).
+    fn target_look_ahead(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        share: f64,
+    ) -> f64 {
+        let r = |g: Gear| g.driving_index().map_or(0.0, |i| fb.ratios[i]);
+        let ratio = r(tr.from) + (r(tr.to) - r(tr.from)) * share;
+        cal.slip_control_look_ahead * ratio * tr.output_acceleration
+    }
+
     /// |Speed ratio| of a driving gear (input over output), at least 1e-6 (0 for the others).
     fn ratio_of(fb: &Feedback, g: Gear) -> f64 {
         g.driving_index()

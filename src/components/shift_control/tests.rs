@@ -616,6 +616,35 @@ fn the_run_on_and_the_look_ahead_ride_on_the_accelerating_synchronous_speed() {
 }
 
 #[test]
+fn an_oncoming_controlled_inertia_phase_compares_with_the_targets_predicted_speed() {
+    // Coast 3 -> 2 a third into its inertia phase. With the output decelerating at 40 rad/s2
+    // the target moves the look-ahead times that times the ratio at its share of the way: an
+    // input that far ahead of it gets the current an input on it gets when nothing moves.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let cal = calibration();
+    let current = |a_out: f64, ahead: f64| {
+        let fb = feedback(&maps, &factors, 1e5, 150.0 + ahead);
+        let mut tr = coast_3_2(Phase::Inertia);
+        tr.trajectory_offset = Some(0.0);
+        tr.output_acceleration = a_out;
+        tr.phase_time = ShiftControl::trajectory_time(&fb, &tr, &cal) / 3.0;
+        let mut c = ShiftControl::new(Gear::Forward(3), &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        c.currents[Element::B1.index()]
+    };
+    let fb = feedback(&maps, &factors, 1e5, 150.0);
+    let tr = coast_3_2(Phase::Inertia);
+    let duration = ShiftControl::trajectory_time(&fb, &tr, &cal);
+    let (pos, _) = speed_trajectory::eased(duration / 3.0, duration, cal.inertia_phase_ease_time);
+    let ratio = RATIOS[2] + (RATIOS[1] - RATIOS[2]) * pos;
+    let ahead = cal.slip_control_look_ahead * ratio * -40.0;
+    let still = current(0.0, 0.0);
+    assert!((current(-40.0, ahead) - still).abs() < 1e-12);
+    // Compared with where the target is, the same input is off by the look-ahead.
+    assert!((current(-40.0, 0.0) - still).abs() > 1e-6);
+}
+
+#[test]
 fn the_control_filters_the_output_acceleration_like_the_inputs() {
     // One 1 ms step with the output 0.05 rad/s faster (50 rad/s2): the filtered rate moves by
     // h / (h + 10 ms) of it, as the input's does.

@@ -129,7 +129,8 @@ impl ShiftControl {
                     .get_or_insert(Self::predicted_speed(fb, tr, cal) - w_from);
                 let target = w_from + (w_to - w_from) * pos + offset * (1.0 - pos)
                     - dir * cal.sync_speed_tolerance * smooth_step(past_end);
-                let e = dir * (Self::predicted_speed(fb, tr, cal) - target);
+                let ahead = Self::target_look_ahead(fb, tr, cal, pos.clamp(0.0, 1.0));
+                let e = dir * (Self::predicted_speed(fb, tr, cal) - target - ahead);
                 // A power-on upshift asks the engine for a torque reduction (the spec's fraction
                 // of the reference torque, held through the phase); a coast shift has no engine
                 // torque to reduce (a coast downshift asks for a torque increase instead, below).
