@@ -1314,7 +1314,7 @@
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- 290 -->
-    <ScalarVariable name="vehicleAcceleration" valueReference="290" description="Vehicle acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicleAcceleration" valueReference="290" description="Vehicle acceleration, the mean over the last internal step (its speed change over the step)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 291 -->

@@ -507,3 +507,24 @@ def test_mg_and_battery_limits(make_hybrid, hybrid_md, case):
         assert i.max() > 0.99 * i_max, f"the discharge current limit should bind: max current {i.max():.2f} A"
     if case == "charge-current":
         assert i.min() < -0.99 * i_chg, f"the charge current limit should bind: min current {i.min():.2f} A"
+
+
+def test_vehicle_acceleration_is_the_mean_over_the_step(make_hybrid):
+    """`vehicleAcceleration` is the vehicle's mean acceleration over the step, its speed's change
+    over the step: at the 1 ms internal step it is the difference quotient of `vehicleSpeed`,
+    also through a coast downshift 2 -> 1, where the gear-train member B1 held turns backwards once
+    released and its mesh loss stops inside a step (the solver splits the step there; the
+    acceleration of the step's last part, reported before, differed from the mean by up to
+    0.1 m/s2 for one step)."""
+    inst = make_hybrid("accel-mean", values={"vehicle.speedStart": 9.0, "gearDemand": 2,
+                                             "k0SolenoidCurrent": 1.0, "mgTorqueRequest": -100.0})
+    loop = HybridLoop(inst)
+    loop.run(0.3, H)
+    loop.step(H, {"gearDemand": 1})
+    loop.run(1.2, H)
+    v = np.array(loop.rec["vehicleSpeed"])
+    a = np.array(loop.rec["vehicleAcceleration"])
+    assert loop.last["gear"] == 1 and loop.last["shiftCount"] >= 1
+    quotient = np.diff(v) / H
+    worst = np.abs(a[1:] - quotient).max()
+    assert worst < 1e-8, f"vehicleAcceleration differs from the speed's difference quotient by {worst:.3g} m/s2"

@@ -153,6 +153,12 @@ pub struct HybridVehicle {
     fuel_mass_flow: f64,
     fuel_mass: f64,
     distance: f64,
+    /// The vehicle's mean acceleration over the last step, from its speed change [m/s²]: the
+    /// `vehicleAcceleration` output and what the shift metrics see. (The solver's acceleration
+    /// is that of the step's last sub-interval: where an event split the step, such as a gear
+    /// mesh's relative speed passing zero, it showed a one-step spike of 0.1 m/s² that the speed
+    /// never had, 90 m/s³ to a master differentiating the output.)
+    vehicle_acceleration: f64,
     energies: Energies,
     result: StepResult,
     #[serde(skip)]
@@ -547,6 +553,7 @@ impl HybridVehicle {
         // speed shows (the same bits on every platform, as the speeds are).
         let w = self.b.vehicle;
         let acceleration = (self.state.omega[w] - omega0[w]) / h * self.vehicle.wheel_radius;
+        self.vehicle_acceleration = acceleration;
         let gearbox_friction = self.transmission.after_network_step(
             &self.state,
             &modes_before,
@@ -646,10 +653,7 @@ impl HybridVehicle {
         let b = &self.b;
         let v = &self.vehicle;
         values.set_real(vars::VEHICLE_SPEED, self.vehicle_speed());
-        values.set_real(
-            vars::VEHICLE_ACCELERATION,
-            self.result.acceleration[b.vehicle] * v.wheel_radius,
-        );
+        values.set_real(vars::VEHICLE_ACCELERATION, self.vehicle_acceleration);
         values.set_real(vars::DISTANCE, self.distance);
         values.set_real(vars::WHEEL_SPEED, w[b.wheel]);
         values.set_real(vars::ICE_SPEED, w[b.engine]);
@@ -794,6 +798,7 @@ impl Model for HybridVehicle {
         self.transmission.check_restored(&r.transmission)?;
         self.k0.check_restored()?;
         within("battery.soc", self.battery.soc, 0.0, 1.0)?;
+        within("vehicle acceleration", self.vehicle_acceleration, -1e3, 1e3)?;
         within("soc_limit", f64::from(self.soc_limit), -1.0, 1.0)?;
         within(
             "engine temperature",
@@ -988,6 +993,7 @@ impl Model for HybridVehicle {
             fuel_mass_flow: 0.0,
             fuel_mass: 0.0,
             distance: 0.0,
+            vehicle_acceleration: 0.0,
             energies: Energies::default(),
             result: StepResult::default(),
             ws: Workspace::default(),
@@ -1037,6 +1043,9 @@ impl Model for HybridVehicle {
             &mut model.result,
         );
         model.energies.initial_stored = model.stored_energy();
+        // Before the first step: the instantaneous acceleration at the start.
+        model.vehicle_acceleration =
+            model.result.acceleration[model.b.vehicle] * model.vehicle.wheel_radius;
         let output_torque = model.output_torque();
         model.transmission.start(&model.state, output_torque);
         log_event!(
