@@ -29,11 +29,11 @@ A controller that follows a smooth trajectory takes longer than the bang-bang t_
 used is fill (pulse + hold) + torque phase + end phase + 1.5 t_min, where that exceeds 1.0 s; on a
 power-on downshift the torque phase is the handover ramp, the step from the old gear's output
 torque to the new gear's over downshiftTorqueRate (at least downshiftTorquePhaseTime) plus the
-65 ms over which its rate eases in and out, plus the synchronization, downshiftSyncTime, and the
+40 ms over which its rate eases in and out, plus the synchronization, downshiftSyncTime, and the
 help's ramps add t_ramps. E.g. a kickdown 3 -> 2 at 30 N m from 3000 rpm: dw = 314 (2.14 / 1.48
 - 1) = 140 rad/s, T = 30 + 180 = 210 N m, t_min = 0.45 x 140 / 210 = 0.30 s, t_help = 180 x 2.14
-/ 1800 = 0.21 s, t_ramps = 180 x 0.21 / 210 = 0.18 s, bound 0.113 + (0.1 + 0.065 + 0.07) + 0.04 +
-1.5 x 0.30 + 0.18 = 1.02 s (measured 0.73 s: the input needs less than the whole help). E.g. a coast 6 -> 4 at 2500 rpm: dw = 262 (1.156 /
+/ 1800 = 0.21 s, t_ramps = 180 x 0.21 / 210 = 0.18 s, bound 0.113 + (0.1 + 0.04 + 0.07) + 0.04 +
+1.5 x 0.30 + 0.18 = 0.99 s (measured 0.73 s: the input needs less than the whole help). E.g. a coast 6 -> 4 at 2500 rpm: dw = 262 (1.156 /
 0.677 - 1) = 185 rad/s, T = 180 - 15 = 165 N m, t_min = 0.45 x 185 / 165 = 0.50 s, bound 0.113 +
 0.2 + 0.04 + 1.5 x 0.50 = 1.11 s: no calibration with pullTorque = 180 N m shifts it in 1.0 s.
 A larger pullTorque buys time with a deeper torque hole.
@@ -59,7 +59,7 @@ MAX_FLARE = 200.0  # rpm
 MAX_JERK = 10.0  # m/s3, part load, default vehicle
 #: The handover ramp's rate eases in and out over this time (shift_control/mod.rs
 #: HANDOVER_EASE_TIME), which lengthens the ramp by as much.
-HANDOVER_EASE_TIME = 0.065  # s
+HANDOVER_EASE_TIME = 0.04  # s
 
 
 def _start(md, name: str) -> float:
@@ -217,7 +217,7 @@ UPSHIFTS_PART_LOAD = [(2, 3, 120.0, 10.0), (3, 4, 60.0, 15.0), (4, 5, 60.0, 20.0
 # 12.1, then 11.95 since the speed controller restarts from the held load at the breakaway)
 # peaked at the handover ramp's start and end, where its rate stepped and rang the tread: the
 # rate eased in and out over 20 ms (shift_control/mod.rs HANDOVER_EASE_TIME), 9.83 m/s3 (30 ms:
-# 9.50, but the Gearbox rig's 2 -> 1 above then took 1.007 s); over 65 ms, a smooth step whose
+# 9.50, but the Gearbox rig's 2 -> 1 above then took 1.007 s); over 40 ms, a smooth step whose
 # jerk spectrum has its first zero near the driveline's first mode, with shift.downshiftTorqueRate
 # 1800 N.m/s instead of 1600 (2026-12-21). 4 -> 3 (20 -> 15.2 m/s3 rigid,
 # 15.35 with slip, a strict xfail until 2026-12-20) peaked just after the off-going element broke

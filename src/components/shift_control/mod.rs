@@ -251,15 +251,17 @@ const FLARE_GUARD_GAIN: f64 = 20.0;
 /// steps rang the driveline's first mode (some 25 Hz on the default vehicle in second gear: the
 /// acceleration rose as a staircase of 40 ms steps, the jerk swinging between 0 and twice the
 /// ramp's). Eased over `e`, the jerk is a parabolic pulse whose spectrum has its first zero at
-/// about 1.43 / `e`: over 65 ms at 22 Hz, so the ramp hardly excites the mode, where the 20 ms
-/// of before (a zero at 71 Hz) took only part of the ringing away. On the shift map (with
-/// `shift.downshiftTorqueRate` 1800 N·m/s): 20 ms 435 of 480 shifts within every target (at
-/// 1600 N·m/s: 438), 50 ms 441, 57 ms 443, 65 ms 448, 80 ms 448; at 1600 N·m/s and 57 ms 441;
-/// at 65 ms, 1825 N·m/s 449, 1850 449, 1875 445, 1900 442 (from 1875 a coast 2 -> 3 at zero
-/// load locks twice).
-/// The peak rate stays the same, so the handover lasts this much longer; the quieter ramp is
-/// what lets the default rate rise from 1600 to 1800 N·m/s and take that back.
-const HANDOVER_EASE_TIME: f64 = 0.065;
+/// about 1.43 / `e` (36 Hz at 40 ms, 71 Hz at the 20 ms of before) and falls beyond it, so the
+/// longer ease excites the mode less. The peak rate stays the same, so the handover lasts this
+/// much longer; the quieter ramp is what lets the default `shift.downshiftTorqueRate` rise from
+/// 1600 to 1800 N·m/s and take that back. On the shift map at 1800 N·m/s: 20 ms 443 of 480
+/// shifts within every target, 30 ms 449, 40 ms 451, 50 ms 452, 65 ms 451. Beyond 40 ms the
+/// later release left a kickdown's off-going element with oil still in it at the next shift,
+/// where the residual-oil estimate shortened the pulse too much (Gearbox rig, 2 -> 3 one
+/// second after a 3 -> 2 at 100 N·m: 2969 N·m/s at 40 ms, 5136 at 50 ms, 8078 at 65 ms, against
+/// 3886 from drained). At 40 ms: 1700 N·m/s 447, 1900 449 (a coast 2 -> 3 at zero load then
+/// locks twice).
+const HANDOVER_EASE_TIME: f64 = 0.04;
 
 /// Upshifts and coast downshifts: time in which the target moves on `sync_speed_tolerance` past
 /// synchronous once the trajectory is over and the element has not locked [s]. Moved within
