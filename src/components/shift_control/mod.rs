@@ -710,7 +710,7 @@ impl ShiftControl {
     ///   reached the handover and the inertia phase ran to `shift.inertiaPhaseTimeout`, 1.67 s;
     /// - a coast downshift at a high regenerative load, the vehicle braking at some 2.5 m/s²: the
     ///   input ran that far ahead of its trajectory and locked before the trajectory's soft end,
-    ///   still accelerating on the synchronous speed (2 -> 1 at 3/4 load from 1200 rpm:
+    ///   still accelerating on the synchronous speed (2 -> 1 at 3/4 load from 2000 rpm:
     ///   11.2 -> 7.2 m/s³).
     fn target_look_ahead(
         fb: &Feedback,
