@@ -324,7 +324,8 @@ impl Transmission {
 
     /// Runs the pressure control (or takes the commanded currents) and the hydraulics.
     /// `drive_torque` is the torque flowing into the gear train at its input (positive when
-    /// driven).
+    /// driven); `source_torque` the torque of the input's sources, where the plant knows it
+    /// (see [`Feedback::source_torque`]).
     #[allow(clippy::too_many_arguments)]
     pub fn before_network_step(
         &mut self,
@@ -333,6 +334,7 @@ impl Transmission {
         demand: Gear,
         commanded: [f64; 5],
         drive_torque: f64,
+        source_torque: Option<f64>,
         t_end: f64,
         h: f64,
         log: &mut dyn Log,
@@ -346,6 +348,7 @@ impl Transmission {
                 locked,
                 slip,
                 drive_torque,
+                source_torque,
                 input_speed: state.omega[body(self.train.input)],
                 output_speed: state.omega[body(self.train.output)],
                 chamber_pressure: std::array::from_fn(|i| self.clutches[i].chamber_pressure()),

@@ -112,6 +112,9 @@ struct Transition {
     /// Oncoming-controlled inertia phases: the input's (predicted) speed less the old
     /// synchronous speed at the start of the phase [rad/s], from which the target starts.
     trajectory_offset: Option<f64>,
+    /// Oncoming-controlled inertia phases: the torque source's torque at the start of the
+    /// phase [N·m] (where the plant reports it), from which the reduction delivered counts.
+    source_at_inertia: Option<f64>,
     /// The engine drove the gearbox when the shift began.
     power_on: bool,
     /// The oncoming element's fill has been detected (power-on downshifts, whose fill may
@@ -181,6 +184,11 @@ pub struct Feedback<'a> {
     pub slip: [f64; 5],
     /// Torque flowing into the gearbox at its input (positive when the engine drives).
     pub drive_torque: f64,
+    /// Torque of the input's sources (engine and MG) as their controllers report it [N·m], where
+    /// the plant knows it (`None`: it does not, e.g. a gearbox driven by a speed). Unlike
+    /// `drive_torque` it carries no inertia torque of the input side: the control reads from it
+    /// how far a torque reduction it asked for has arrived.
+    pub source_torque: Option<f64>,
     /// Measured input and output shaft speeds [rad/s].
     pub input_speed: f64,
     pub output_speed: f64,
@@ -325,6 +333,7 @@ impl ShiftControl {
                 t.offgoing_hold,
                 t.measured_torque,
                 t.trajectory_offset.unwrap_or(0.0),
+                t.source_at_inertia.unwrap_or(0.0),
             ];
             if !numbers.iter().all(|x| x.is_finite()) {
                 return Err(
@@ -534,6 +543,7 @@ impl ShiftControl {
             reference_torque: fb.drive_torque.abs().max(cal.min_reference_torque),
             measured_torque: fb.drive_torque.abs(),
             trajectory_offset: None,
+            source_at_inertia: None,
             power_on,
             filled: false,
             broke_away: false,

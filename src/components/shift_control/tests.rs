@@ -63,6 +63,7 @@ fn feedback<'a>(
         locked: [false; 5],
         slip: [0.0; 5],
         drive_torque: 100.0,
+        source_torque: None,
         input_speed: w_in,
         output_speed: 100.0,
         chamber_pressure: [pressure; 5],
@@ -86,6 +87,7 @@ fn kickdown(last: f64) -> Transition {
         reference_torque: 100.0,
         measured_torque: 100.0,
         trajectory_offset: None,
+        source_at_inertia: None,
         power_on: true,
         filled: true,
         broke_away: true,
@@ -340,6 +342,48 @@ fn a_coast_downshift_asks_for_the_assist_inertias_torque_along_its_trajectory() 
     c.upshift(&mut up, &fb, &cal, 1e-3);
     let reduction = cal.torque_reduction_fraction * up.reference_torque;
     assert!((c.torque_reduction_request - reduction).abs() < 1e-9);
+}
+
+#[test]
+fn an_upshifts_oncoming_feedforward_takes_off_the_reduction_as_far_as_the_source_delivered_it() {
+    // Power-on 2 -> 3 in the first step of its inertia phase (the trajectory still flat, the
+    // integral empty). Where the plant reports its source's torque, the oncoming element carries
+    // what the source still gives: nothing of the reduction is off before the source's torque
+    // falls, all of it once the source has fallen by it. Without the report it takes the whole
+    // reduction at once.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let cal = calibration();
+    let reduction = cal.torque_reduction_fraction * 100.0;
+    assert!(reduction > 1.0, "{reduction}");
+    let oncoming_current = |source: Option<f64>, at_start: Option<f64>| {
+        let mut fb = feedback(&maps, &factors, 1e5, 150.0);
+        fb.source_torque = source;
+        let mut tr = upshift_2_3(Phase::Inertia);
+        tr.phase_time = 1e-3;
+        tr.source_at_inertia = at_start;
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        (c.currents[Element::C3.index()], tr.source_at_inertia)
+    };
+    let (unknown, kept) = oncoming_current(None, None);
+    assert_eq!(kept, None);
+    let (not_yet, kept) = oncoming_current(Some(100.0), None);
+    assert_eq!(
+        kept,
+        Some(100.0),
+        "the source's torque at the phase start is kept"
+    );
+    let (delivered, _) = oncoming_current(Some(100.0 - reduction), Some(100.0));
+    let (more, _) = oncoming_current(Some(100.0 - 2.0 * reduction), Some(100.0));
+    assert!(not_yet > unknown + 1e-6, "{not_yet} vs {unknown}");
+    assert!(
+        (delivered - unknown).abs() < 1e-12,
+        "{delivered} vs {unknown}"
+    );
+    assert!(
+        (more - unknown).abs() < 1e-12,
+        "counted at most the reduction: {more}"
+    );
 }
 
 /// A coast 3 -> 2 downshift (off-going C3, oncoming B1) in `phase`.

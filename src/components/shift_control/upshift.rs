@@ -124,6 +124,9 @@ impl ShiftControl {
                 // trajectory's rise brought it back, a torque swing of some 30 N·m within 20 ms
                 // that rang the driveline (coast 3 -> 2 at 3/4 load, high speed, measured on the
                 // smooth step: 11.9 -> 9.9 m/s³).
+                if tr.source_at_inertia.is_none() {
+                    tr.source_at_inertia = fb.source_torque;
+                }
                 let offset = *tr
                     .trajectory_offset
                     .get_or_insert(Self::predicted_speed(fb, tr, cal) - w_from);
@@ -167,7 +170,20 @@ impl ShiftControl {
                     0.0
                 };
                 let fade = if dir > 0.0 { 1.0 - pos } else { 0.0 };
-                let carried = load * (1.0 + cal.torque_margin * (fade + regrow)) - reduction;
+                // The reduction counts as far as the torque source has delivered it: asked for
+                // at the start of the phase, it arrives with the engine's torque response (and,
+                // through a master, a communication step later). Taken off the oncoming
+                // capacity at once, it let the input run up for the first 20–30 ms and rang the
+                // driveline at 25 Hz (power-on 1 -> 2 at 3/4 load from 2300 rpm: 15.8 m/s³;
+                // counted as delivered, 11.1). Where the plant reports the source's torque (the
+                // HybridVehicle with K0 closed) the control reads it, as a transmission
+                // controller reads the engine's actual torque on the vehicle bus; elsewhere it
+                // takes the whole reduction at once, as before.
+                let achieved = match (fb.source_torque, tr.source_at_inertia) {
+                    (Some(now), Some(start)) => (start - now).clamp(0.0, reduction),
+                    _ => reduction,
+                };
+                let carried = load * (1.0 + cal.torque_margin * (fade + regrow)) - achieved;
                 // The inertia torque J·dω/dt of the target trajectory (its acceleration is
                 // `PEAK_RATIO` Δω / T on the flat): the oncoming element decelerates the input
                 // in an upshift and pulls it up in a coast downshift, whatever the load.

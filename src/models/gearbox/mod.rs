@@ -173,6 +173,8 @@ impl Gearbox {
             demand,
             commanded_currents(values),
             drive_torque,
+            // Driven by a speed, the gearbox does not know its source's torque.
+            None,
             t_end,
             h,
             log,
