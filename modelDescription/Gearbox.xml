@@ -1203,6 +1203,10 @@
     <ScalarVariable name="shift.inertiaCoastDownshiftAssist" valueReference="289" description="Coast downshifts (oncoming-controlled): the input-side inertia whose torque along the inertia phase's trajectory the gearbox asks of the torque source through a negative torqueReductionRequest (a torque increase of the engine or motor driving the input), so that the source rather than the vehicle, through the oncoming element, pulls the input up to the new synchronous speed and the braking torque at the wheels does not rise in the inertia phase ; the oncoming element's inertia feedforward then keeps the share 1 - this / shift.inertiaRunOnDownshift of itself (0: no torque increase asked; the oncoming element pulls the input up alone) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" min="0.0" max="100.0" start="0.25"/>
     </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="shift.breakawayMargin" valueReference="290" description="Power-on downshifts and coast upshifts (off-going-controlled): the margin, as a fraction above its load, to which the off-going element's capacity falls within the oncoming element's fill pulse; from there it falls at shift.downshiftTorqueRate until the element breaks away and the inertia phase's speed control takes it. The smaller, the sooner the input starts to move (each 0.1 of margin is some 10 to 20 ms of a kickdown at part load), but the element then breaks away on the accuracy of its capacity characteristic (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="5.0" start="0.05"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

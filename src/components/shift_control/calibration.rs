@@ -13,6 +13,10 @@ pub struct ShiftCalibration {
     pub fill_hold_time: f64,
     pub torque_phase_time: f64,
     pub torque_margin: f64,
+    /// Off-going-controlled shifts: the off-going element's capacity at the end of the fill
+    /// pulse, as a fraction above its load, from where it falls at `downshift_torque_rate`
+    /// until it breaks away.
+    pub breakaway_margin: f64,
     /// Feedforward of the oncoming element in the inertia phase of oncoming-controlled shifts,
     /// at the steepest point of the trajectory, as a fraction of the reference torque.
     pub inertia_phase_margin: f64,

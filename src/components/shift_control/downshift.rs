@@ -57,8 +57,11 @@ impl ShiftControl {
             Phase::Fill => {
                 // The off-going pressure falls to just above what it must hold within the pulse,
                 // the shortest the fill can be: the engine may run up as soon as it is filled.
+                // Just above is `breakaway_margin` (0.05), not the torque phase's margin (0.2):
+                // from there the breakaway ramp spent another 30–60 ms of a kickdown at the
+                // torque rate with nothing moving yet.
                 self.currents[n] = Self::fill_current(tr, cal, h);
-                let ready = Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.torque_margin);
+                let ready = Self::current_for(fb, tr.from, off, t_ref, 1.0 + cal.breakaway_margin);
                 self.currents[o] = ramp(tr.start_current[o], ready, tr.phase_time, tr.pulse_time);
                 // The oncoming element is not needed before the input is synchronous: the
                 // inertia phase starts with the end of the pulse, the fill completing during it.
@@ -83,8 +86,8 @@ impl ShiftControl {
                 // timeout counted from the end of the pulse.)
                 let r_from = Self::ratio_of(fb, tr.from);
                 let since = (tr.time - tr.pulse_time).max(0.0);
-                let u =
-                    t_ref * (1.0 + cal.torque_margin) - cal.downshift_torque_rate / r_from * since;
+                let u = t_ref * (1.0 + cal.breakaway_margin)
+                    - cal.downshift_torque_rate / r_from * since;
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u);
                 // The capacity lags the command by the valve and piston (some 20–30 ms), so at
                 // the breakaway the command is already that lag times the ramp rate below the

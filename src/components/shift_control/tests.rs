@@ -11,6 +11,7 @@ fn calibration() -> ShiftCalibration {
         fill_hold_time: 0.08,
         torque_phase_time: 0.2,
         torque_margin: 0.2,
+        breakaway_margin: 0.05,
         inertia_phase_margin: 0.6,
         inertia_phase_timeout: 1.5,
         end_time: 0.15,
@@ -292,6 +293,37 @@ fn handover_ramp_lasts_the_output_torque_step_over_the_rate() {
         (ramp - 0.01).abs() < 1e-12 && (total - 0.02).abs() < 1e-12,
         "{ramp} {total}"
     );
+}
+
+#[test]
+fn a_kickdowns_off_going_element_ends_the_fill_pulse_at_the_breakaway_margin() {
+    // Power-on 2 -> 1 (off-going B1) at the end of its fill pulse: the off-going current is the
+    // one that carries the load `shift.breakawayMargin` above it (torque factors 1), whatever
+    // the torque phase's margin.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 150.0);
+    let offgoing_current = |margin: f64| {
+        let mut cal = calibration();
+        cal.breakaway_margin = margin;
+        cal.torque_margin = 0.2;
+        let mut tr = kickdown(0.0);
+        tr.phase = Phase::Fill;
+        tr.start_current = [cal.hold_current; 5];
+        tr.phase_time = tr.pulse_time;
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.downshift(&mut tr, &fb, &cal, 1e-3);
+        c.currents[Element::B1.index()]
+    };
+    let b1 = &maps[Element::B1.index()];
+    for margin in [0.0, 0.05, 0.2] {
+        let expected = b1.current_for(100.0 * (1.0 + margin));
+        let got = offgoing_current(margin);
+        assert!(
+            (got - expected).abs() < 1e-12,
+            "margin {margin}: {got} vs {expected}"
+        );
+    }
+    assert!(offgoing_current(0.05) < offgoing_current(0.2));
 }
 
 /// A power-on 2 → 3 upshift (oncoming-controlled) in `phase`, 100 N·m of reference torque.
