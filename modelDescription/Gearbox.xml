@@ -1207,6 +1207,10 @@
     <ScalarVariable name="shift.breakawayMargin" valueReference="290" description="Power-on downshifts and coast upshifts (off-going-controlled): the margin, as a fraction above its load, to which the off-going element's capacity falls within the oncoming element's fill pulse; from there it falls at shift.downshiftTorqueRate until the element breaks away and the inertia phase's speed control takes it. The smaller, the sooner the input starts to move (each 0.1 of margin is some 10 to 20 ms of a kickdown at part load), but the element then breaks away on the accuracy of its capacity characteristic (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="5.0" start="0.05"/>
     </ScalarVariable>
+    <!-- 291 -->
+    <ScalarVariable name="shift.downshiftHandoverStretch" valueReference="291" description="Power-on downshifts: the largest factor by which the handover's ramp (the output torque going to the new gear's at shift.downshiftTorqueRate) lengthens where the shift would still end by shift.shiftTimeTarget, with the sync (shift.downshiftSyncTime) and the end (shift.endTime) to follow: a kickdown with time to spare hands over at a lower rate, a lower jerk, and one without hands over at the full rate (1: always the full rate) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="1.0" max="5.0" start="1.1"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

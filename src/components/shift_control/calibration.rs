@@ -17,6 +17,9 @@ pub struct ShiftCalibration {
     /// pulse, as a fraction above its load, from where it falls at `downshift_torque_rate`
     /// until it breaks away.
     pub breakaway_margin: f64,
+    /// Power-on downshifts: the largest factor by which the handover's ramp lengthens where
+    /// the shift still ends by `shift_time_target` (1: always at `downshift_torque_rate`).
+    pub downshift_handover_stretch: f64,
     /// Feedforward of the oncoming element in the inertia phase of oncoming-controlled shifts,
     /// at the steepest point of the trajectory, as a fraction of the reference torque.
     pub inertia_phase_margin: f64,

@@ -204,7 +204,11 @@ impl ShiftControl {
                 // worse on the map (coast 1 -> 2 at 3/4 load 35.4 -> 39.0 m/s3, coast 4 -> 6 at
                 // 1/4 load over 1.0 s).
                 let ease = if d > 0.0 { HANDOVER_EASE_TIME } else { 0.0 };
-                let (ramp_time, handover_time) = Self::downshift_handover(fb, tr, cal, ease);
+                let (ramp_time, handover_time) = if d > 0.0 {
+                    Self::stretched_handover(fb, tr, cal, ease)
+                } else {
+                    Self::downshift_handover(fb, tr, cal, ease)
+                };
                 let s = tr.phase_time - handover_time;
                 if s <= 0.0 {
                     // The oncoming share rises at a constant rate, so that the output torque
@@ -402,6 +406,31 @@ impl ShiftControl {
     ) -> (f64, f64) {
         let ramp = Self::downshift_ramp_time(fb, tr, cal).max(cal.downshift_torque_phase_time);
         (ramp, ramp + ease.min(ramp))
+    }
+
+    /// A power-on downshift's handover ramp, (ramp, total) [s] as [`Self::downshift_handover`],
+    /// lengthened up to `downshift_handover_stretch` times where the shift still ends by
+    /// `shift_time_target` from the demand, the ease, the sync and the end included: a kickdown
+    /// with time to spare hands over at a lower rate. At the full rate the ramp's jerk (some
+    /// 8 m/s³ of the default vehicle) with the driveline's first mode on top peaked just past
+    /// 10 m/s³ where the input had reached its new speed early (3 -> 2 at 1/2 and 3/4 load from
+    /// 3000 rpm, 6 -> 4 at 3/4 load: 10.2 to 10.6 m/s³, 0.80 to 0.85 s; stretched 8.9 to 9.6,
+    /// 0.85 to 0.89 s). The handover's start is the phase's (it is constant through it).
+    pub(super) fn stretched_handover(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        ease: f64,
+    ) -> (f64, f64) {
+        let (ramp, total) = Self::downshift_handover(fb, tr, cal, ease);
+        let started = tr.time - tr.phase_time;
+        let budget = cal.shift_time_target
+            - started
+            - (total - ramp)
+            - cal.downshift_sync_time
+            - cal.end_time;
+        let stretched = budget.clamp(ramp, ramp * cal.downshift_handover_stretch.max(1.0));
+        (stretched, total + stretched - ramp)
     }
 
     /// The time the handover's torque step takes at `downshift_torque_rate` of output torque

@@ -12,6 +12,7 @@ fn calibration() -> ShiftCalibration {
         torque_phase_time: 0.2,
         torque_margin: 0.2,
         breakaway_margin: 0.05,
+        downshift_handover_stretch: 1.0,
         inertia_phase_margin: 0.6,
         inertia_phase_timeout: 1.5,
         end_time: 0.15,
@@ -293,6 +294,39 @@ fn handover_ramp_lasts_the_output_torque_step_over_the_rate() {
         (ramp - 0.01).abs() < 1e-12 && (total - 0.02).abs() < 1e-12,
         "{ramp} {total}"
     );
+}
+
+#[test]
+fn a_kickdown_with_time_to_spare_stretches_its_handover_within_the_shift_time_target() {
+    // Nothing carried: the plain ramp is 353 N·m at 1600 N·m/s, 0.221 s, plus the ease.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let mut cal = calibration();
+    let mut tr = kickdown(0.0);
+    let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
+    // Stretch 1: the plain ramp, wherever the handover starts.
+    cal.downshift_handover_stretch = 1.0;
+    assert_eq!(
+        ShiftControl::stretched_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME),
+        (ramp, total)
+    );
+    cal.downshift_handover_stretch = 1.3;
+    let after = HANDOVER_EASE_TIME + cal.downshift_sync_time + cal.end_time;
+    let ends = |tr: &Transition, r: f64| (tr.time - tr.phase_time) + r + after;
+    // Started at the demand: the whole stretch (the shift still ends before the target).
+    let (long, long_total) = ShiftControl::stretched_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
+    assert!((long - 1.3 * ramp).abs() < 1e-12, "{long} vs {ramp}");
+    assert!((long_total - total - 0.3 * ramp).abs() < 1e-12);
+    assert!(ends(&tr, long) < cal.shift_time_target);
+    // Started later: as long as still ends at the target.
+    tr.time = cal.shift_time_target - after - 1.1 * ramp;
+    let (mid, _) = ShiftControl::stretched_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
+    assert!((mid - 1.1 * ramp).abs() < 1e-9, "{mid} vs {ramp}");
+    assert!((ends(&tr, mid) - cal.shift_time_target).abs() < 1e-9);
+    // Too late for the plain ramp: never shorter than it (the rate stays the limit).
+    tr.time = cal.shift_time_target;
+    let (late, _) = ShiftControl::stretched_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
+    assert_eq!(late, ramp);
 }
 
 #[test]
