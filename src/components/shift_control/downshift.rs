@@ -414,8 +414,9 @@ impl ShiftControl {
     /// with time to spare hands over at a lower rate. At the full rate the ramp's jerk (some
     /// 8 m/s³ of the default vehicle) with the driveline's first mode on top peaked just past
     /// 10 m/s³ where the input had reached its new speed early (3 -> 2 at 1/2 and 3/4 load from
-    /// 3000 rpm, 6 -> 4 at 3/4 load: 10.2 to 10.6 m/s³, 0.80 to 0.85 s; stretched 8.9 to 9.6,
-    /// 0.85 to 0.89 s). The handover's start is the phase's (it is constant through it).
+    /// 3000 rpm, 6 -> 4 at 3/4 load: 10.2 to 10.6 m/s³ in 0.80 to 0.85 s; at the default 1.1,
+    /// 9.8 to 10.3 m/s³ in 0.81 to 0.86 s; at 1.3, 8.9 to 9.6 m/s³ in 0.85 to 0.89 s). The
+    /// handover's start is the phase's (it is constant through it).
     pub(super) fn stretched_handover(
         fb: &Feedback,
         tr: &Transition,

@@ -488,8 +488,10 @@ impl HybridVehicle {
             .step(&self.k0_params, values.real(vars::K0_SOLENOID_CURRENT), h);
         let drive = self.drive_torque();
         // With K0 closed the set turns as one block, and the engine's and the MG's torques
-        // reach the gearbox input as their sum (less the block's inertia torque).
-        let source = (self.state.mode[self.e.k0] == FrictionMode::Locked)
+        // reach the gearbox input as their sum (less the block's inertia torque). Only a shift
+        // under way reads it (outside one the engine map's look-up cost every step some 5 %).
+        let source = (self.transmission.control.active()
+            && self.state.mode[self.e.k0] == FrictionMode::Locked)
             .then(|| self.ice.indicated_torque(&self.ice_params, w_eng) + self.mg_torque);
         self.transmission.before_network_step(
             &self.net,
