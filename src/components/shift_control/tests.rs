@@ -496,6 +496,45 @@ fn a_coast_downshifts_handover_ends_at_the_load_itself() {
 }
 
 #[test]
+fn a_light_coast_downshifts_oncoming_element_leaves_the_fill_hold_current_for_its_share() {
+    // At a load of a few N·m the oncoming element goes from the handover's start to the current
+    // of its share (at least its kiss point), below the fill-hold current it started from; an
+    // upshift keeps its start current as the floor.
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 150.0);
+    let fill_hold = cal.fill_hold_current;
+    let current_at = |mut tr: Transition, y: f64| {
+        let tp = ShiftControl::torque_phase_time(&fb, &tr, &cal);
+        tr.phase_time = y * tp;
+        let on = tr.oncoming.unwrap();
+        tr.start_current[on.index()] = fill_hold;
+        let mut c = ShiftControl::new(tr.from, &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        (c.currents[on.index()], tr.to, on)
+    };
+    let mut coast = coast_3_2(Phase::Torque);
+    coast.measured_torque = 2.0;
+    let kiss = maps[coast.oncoming.unwrap().index()].kiss_current();
+    assert!(
+        fill_hold > kiss,
+        "the test needs a fill-hold current above the kiss point"
+    );
+    for y in [0.1, 0.5, 1.0] {
+        let (current, to, on) = current_at(coast.clone(), y);
+        let share = 2.0 * y * (1.0 + cal.torque_margin * (1.0 - y));
+        let expected = ShiftControl::controlled_current(&fb, to, on, share);
+        assert!(
+            (current - expected).abs() < 1e-12 && current < fill_hold,
+            "y {y}: {current} vs {expected} (fill hold {fill_hold})"
+        );
+    }
+    let mut up = upshift_2_3(Phase::Torque);
+    up.reference_torque = 2.0;
+    let (current, _, _) = current_at(up, 0.1);
+    assert_eq!(current, fill_hold);
+}
+
+#[test]
 fn a_reduction_ends_at_the_lock_and_an_assist_fades_at_the_torque_rate() {
     let (maps, factors) = (maps(), [[1.0; 5]; 7]);
     let mut cal = calibration();

@@ -73,8 +73,18 @@ impl ShiftControl {
                 // current, it started the speed change as a step within the torque phase
                 // (power-on 1 -> 2 at zero net engine torque, low speed: 20.7 m/s3).
                 let light = !tr.power_on && tr.from.number() < tr.to.number();
+                // A coast downshift's oncoming element goes to the current of its share from the
+                // start of the handover, never below its kiss point but not held at the
+                // fill-hold current either: landed on the plates, the fill-hold pressure gave
+                // some elements tens of N·m against a load of a few, which pulled the input up
+                // as the off-going capacity went (4 -> 3 at zero load from 1200 rpm: 40 N·m at
+                // the input within 20 ms of the handover's end, 12.1 -> 4.1 m/s³). Upshifts keep
+                // the fill current as a floor: their share there rises from the whole load.
+                let coast_down = tr.from.number() > tr.to.number();
                 self.currents[n] = if light {
                     Self::controlled_current(fb, tr.to, on, 0.0)
+                } else if coast_down {
+                    Self::controlled_current(fb, tr.to, on, oncoming)
                 } else {
                     Self::controlled_current(fb, tr.to, on, oncoming).max(tr.start_current[n])
                 };
