@@ -6,7 +6,9 @@
 //! [`Transmission::after_network_step`] reads the network's answer.
 
 use super::lepelletier::{Element, Gear, GearTrain, GearTrainParams};
-use super::shift_control::{last_before, CapacityMap, Feedback, ShiftCalibration, ShiftControl};
+use super::shift_control::{
+    last_before, CapacityMap, Feedback, ShiftCalibration, ShiftControl, SourceReport,
+};
 use super::shift_monitor::{Sample, ShiftMonitor};
 use super::wet_clutch::{WetClutch, WetClutchParams};
 use crate::mechanics::{FrictionMode, Network, NetworkState, Node, StepResult};
@@ -324,8 +326,8 @@ impl Transmission {
 
     /// Runs the pressure control (or takes the commanded currents) and the hydraulics.
     /// `drive_torque` is the torque flowing into the gear train at its input (positive when
-    /// driven); `source_torque` the torque of the input's sources, where the plant knows it
-    /// (see [`Feedback::source_torque`]).
+    /// driven); `source` what the input's torque sources report, where the plant knows it
+    /// (see [`Feedback::source`]).
     #[allow(clippy::too_many_arguments)]
     pub fn before_network_step(
         &mut self,
@@ -334,7 +336,7 @@ impl Transmission {
         demand: Gear,
         commanded: [f64; 5],
         drive_torque: f64,
-        source_torque: Option<f64>,
+        source: Option<SourceReport>,
         t_end: f64,
         h: f64,
         log: &mut dyn Log,
@@ -348,7 +350,7 @@ impl Transmission {
                 locked,
                 slip,
                 drive_torque,
-                source_torque,
+                source,
                 input_speed: state.omega[body(self.train.input)],
                 output_speed: state.omega[body(self.train.output)],
                 chamber_pressure: std::array::from_fn(|i| self.clutches[i].chamber_pressure()),

@@ -112,9 +112,10 @@ struct Transition {
     /// Oncoming-controlled inertia phases: the input's (predicted) speed less the old
     /// synchronous speed at the start of the phase [rad/s], from which the target starts.
     trajectory_offset: Option<f64>,
-    /// Oncoming-controlled inertia phases: the torque source's torque at the start of the
-    /// phase [N·m] (where the plant reports it), from which the reduction delivered counts.
-    source_at_inertia: Option<f64>,
+    /// Oncoming-controlled inertia phases: the torque sources' report at the start of the
+    /// phase (where the plant gives it), from which the reduction delivered and a coast
+    /// downshift's change of the sources' shortfall count.
+    source_at_inertia: Option<SourceReport>,
     /// The engine drove the gearbox when the shift began.
     power_on: bool,
     /// The oncoming element's fill has been detected (power-on downshifts, whose fill may
@@ -184,11 +185,9 @@ pub struct Feedback<'a> {
     pub slip: [f64; 5],
     /// Torque flowing into the gearbox at its input (positive when the engine drives).
     pub drive_torque: f64,
-    /// Torque of the input's sources (engine and MG) as their controllers report it [N·m], where
-    /// the plant knows it (`None`: it does not, e.g. a gearbox driven by a speed). Unlike
-    /// `drive_torque` it carries no inertia torque of the input side: the control reads from it
-    /// how far a torque reduction it asked for has arrived.
-    pub source_torque: Option<f64>,
+    /// The input's torque sources (engine and MG) as their controllers report them, where the
+    /// plant knows them (`None`: it does not, e.g. a gearbox driven by a speed).
+    pub source: Option<SourceReport>,
     /// Measured input and output shaft speeds [rad/s].
     pub input_speed: f64,
     pub output_speed: f64,
@@ -200,6 +199,26 @@ pub struct Feedback<'a> {
     /// Element torques per unit input torque in each driving gear.
     pub torque_factors: &'a [[f64; 5]; 7],
     pub maps: &'a [CapacityMap; 5],
+}
+
+/// What the input's torque sources (engine and MG) report, as their controllers put it on the
+/// vehicle bus.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SourceReport {
+    /// Their torque [N·m]. Unlike [`Feedback::drive_torque`] it carries no inertia torque of
+    /// the input side: the control reads from it how far a torque reduction it asked for has
+    /// arrived.
+    pub torque: f64,
+    /// The torque asked of them less what they give [N·m] (positive: they give less, negative:
+    /// more, e.g. an MG at its power limit that cannot regenerate as much as asked), as a motor
+    /// inverter reports its torque limit. 0 where nothing limits them.
+    pub shortfall: f64,
+}
+
+impl SourceReport {
+    fn is_finite(&self) -> bool {
+        self.torque.is_finite() && self.shortfall.is_finite()
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -333,9 +352,9 @@ impl ShiftControl {
                 t.offgoing_hold,
                 t.measured_torque,
                 t.trajectory_offset.unwrap_or(0.0),
-                t.source_at_inertia.unwrap_or(0.0),
             ];
-            if !numbers.iter().all(|x| x.is_finite()) {
+            let source_ok = t.source_at_inertia.is_none_or(|s| s.is_finite());
+            if !numbers.iter().all(|x| x.is_finite()) || !source_ok {
                 return Err(
                     "shift control: a timer or the controller integral in the state is not finite"
                         .into(),

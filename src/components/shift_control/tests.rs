@@ -65,7 +65,7 @@ fn feedback<'a>(
         locked: [false; 5],
         slip: [0.0; 5],
         drive_torque: 100.0,
-        source_torque: None,
+        source: None,
         input_speed: w_in,
         output_speed: 100.0,
         chamber_pressure: [pressure; 5],
@@ -421,15 +421,22 @@ fn an_upshifts_oncoming_feedforward_takes_off_the_reduction_as_far_as_the_source
     let cal = calibration();
     let reduction = cal.torque_reduction_fraction * 100.0;
     assert!(reduction > 1.0, "{reduction}");
+    let report = |torque: f64| SourceReport {
+        torque,
+        shortfall: 0.0,
+    };
     let oncoming_current = |source: Option<f64>, at_start: Option<f64>| {
         let mut fb = feedback(&maps, &factors, 1e5, 150.0);
-        fb.source_torque = source;
+        fb.source = source.map(report);
         let mut tr = upshift_2_3(Phase::Inertia);
         tr.phase_time = 1e-3;
-        tr.source_at_inertia = at_start;
+        tr.source_at_inertia = at_start.map(report);
         let mut c = ShiftControl::new(Gear::Forward(2), &cal);
         c.upshift(&mut tr, &fb, &cal, 1e-3);
-        (c.currents[Element::C3.index()], tr.source_at_inertia)
+        (
+            c.currents[Element::C3.index()],
+            tr.source_at_inertia.map(|s| s.torque),
+        )
     };
     let (unknown, kept) = oncoming_current(None, None);
     assert_eq!(kept, None);
@@ -458,6 +465,40 @@ fn coast_3_2(phase: Phase) -> Transition {
     (tr.from, tr.to) = (Gear::Forward(3), Gear::Forward(2));
     (tr.offgoing, tr.oncoming, tr.power_on) = (Some(Element::C3), Some(Element::B1), false);
     tr
+}
+
+#[test]
+fn a_coast_downshifts_oncoming_feedforward_follows_the_change_of_the_sources_shortfall() {
+    // First step of a coast 3 -> 2's inertia phase: the sources giving 20 N·m more than asked
+    // since the phase began (an MG at its power limit) take 20 N·m off the oncoming element's
+    // feedforward, 20 N·m less add it; a shortfall there already at the start changes nothing,
+    // nor does one in an upshift. (Test maps: 1000 N·m per A above 0.15 A, torque factor 1.)
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let cal = calibration();
+    let current = |mut tr: Transition, at_start: f64, now: f64| {
+        let mut fb = feedback(&maps, &factors, 1e5, 150.0);
+        let report = |shortfall| SourceReport {
+            torque: -50.0,
+            shortfall,
+        };
+        fb.source = Some(report(now));
+        tr.phase_time = 1e-3;
+        tr.source_at_inertia = Some(report(at_start));
+        let on = tr.oncoming.unwrap();
+        let mut c = ShiftControl::new(tr.from, &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        c.currents[on.index()]
+    };
+    let coast = || coast_3_2(Phase::Inertia);
+    let none = current(coast(), 0.0, 0.0);
+    let more = current(coast(), 0.0, -20.0);
+    let less = current(coast(), 0.0, 20.0);
+    let standing = current(coast(), 30.0, 30.0);
+    assert!((none - more - 0.020).abs() < 1e-9, "{none} vs {more}");
+    assert!((less - none - 0.020).abs() < 1e-9, "{less} vs {none}");
+    assert!((standing - none).abs() < 1e-12, "{standing} vs {none}");
+    let up = || upshift_2_3(Phase::Inertia);
+    assert_eq!(current(up(), 0.0, -20.0), current(up(), 0.0, 0.0));
 }
 
 #[test]

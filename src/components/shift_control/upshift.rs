@@ -135,7 +135,7 @@ impl ShiftControl {
                 // that rang the driveline (coast 3 -> 2 at 3/4 load, high speed, measured on the
                 // smooth step: 11.9 -> 9.9 m/s³).
                 if tr.source_at_inertia.is_none() {
-                    tr.source_at_inertia = fb.source_torque;
+                    tr.source_at_inertia = fb.source;
                 }
                 let offset = *tr
                     .trajectory_offset
@@ -189,8 +189,8 @@ impl ShiftControl {
                 // HybridVehicle with K0 closed) the control reads it, as a transmission
                 // controller reads the engine's actual torque on the vehicle bus; elsewhere it
                 // takes the whole reduction at once, as before.
-                let achieved = match (fb.source_torque, tr.source_at_inertia) {
-                    (Some(now), Some(start)) => (start - now).clamp(0.0, reduction),
+                let achieved = match (fb.source, tr.source_at_inertia) {
+                    (Some(now), Some(start)) => (start.torque - now.torque).clamp(0.0, reduction),
                     _ => reduction,
                 };
                 let carried = load * (1.0 + cal.torque_margin * (fade + regrow)) - achieved;
@@ -241,7 +241,26 @@ impl ShiftControl {
                 } else {
                     1.0
                 };
-                let base = carried + reduction * rate + share * inertia_torque.max(margin);
+                // A coast downshift's element pulls the input up against the sources' torque as
+                // it is, not as it was asked: where they give more than asked since the phase
+                // began (an MG at its power limit, which at the new gear's higher speed cannot
+                // regenerate as much as before, once the assist fades) the element pulls less,
+                // where they give less (an assist the MG cannot deliver) more. Left to the speed
+                // controller, the integral lagged the missing torque and the element caught an
+                // input still accelerating at the lock (coast 4 -> 2 at 3/4 load from 3000 rpm:
+                // the MG, regenerating 103 N·m before the shift, gives 69 after it: 12.9 ->
+                // 9.3 m/s³). Only the change of the shortfall counts: the HCU's own changes
+                // of its request (its regeneration following the driver's pedal) stay the
+                // speed controller's, as before; the load measured at the start already has
+                // what the sources gave then.
+                let shortfall = match (dir < 0.0, fb.source, tr.source_at_inertia) {
+                    (true, Some(now), Some(start)) => {
+                        (now.shortfall - start.shortfall).clamp(-t_ref, t_ref)
+                    }
+                    _ => 0.0,
+                };
+                let base =
+                    carried + reduction * rate + share * inertia_torque.max(margin) + shortfall;
                 let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
                 // Once the trajectory is over, an integral that an undershoot drove negative
                 // would hold the input off synchronous: the controller starts again from the

@@ -25,6 +25,7 @@ use crate::components::ice::{Ice, IceEvent, IceParams};
 use crate::components::lepelletier::Gear;
 use crate::components::mesh_loss::mesh_loss_torque;
 use crate::components::motor_generator::MgParams;
+use crate::components::shift_control::SourceReport;
 use crate::components::transmission::Transmission;
 use crate::components::tyre::TyreParams;
 use crate::components::wet_clutch::{WetClutch, WetClutchParams};
@@ -490,9 +491,15 @@ impl HybridVehicle {
         // With K0 closed the set turns as one block, and the engine's and the MG's torques
         // reach the gearbox input as their sum (less the block's inertia torque). Only a shift
         // under way reads it (outside one the engine map's look-up cost every step some 5 %).
+        // The MG's shortfall is what its limits took off the torque asked of it (the HCU's
+        // request with the gearbox's assist), as its inverter reports a torque limit; the
+        // engine's reduction goes through the master and is not known here.
         let source = (self.transmission.control.active()
             && self.state.mode[self.e.k0] == FrictionMode::Locked)
-            .then(|| self.ice.indicated_torque(&self.ice_params, w_eng) + self.mg_torque);
+            .then(|| SourceReport {
+                torque: self.ice.indicated_torque(&self.ice_params, w_eng) + self.mg_torque,
+                shortfall: request - self.mg_torque,
+            });
         self.transmission.before_network_step(
             &self.net,
             &self.state,
