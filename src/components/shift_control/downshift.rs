@@ -67,6 +67,7 @@ impl ShiftControl {
                 // inertia phase starts with the end of the pulse, the fill completing during it.
                 let pulse_over = tr.phase_time + 0.5 * h >= tr.pulse_time;
                 if pulse_over || Self::fill_done(tr, fb, n, cal, h) {
+                    tr.old_gear_output_acceleration = Some(tr.output_acceleration);
                     tr.filled = Self::fill_done(tr, fb, n, cal, h);
                     Self::next_phase(tr, Phase::Inertia, &self.currents);
                 }
@@ -199,7 +200,16 @@ impl ShiftControl {
                 }
             }
             Phase::Torque => {
-                // Handover, then synchronization.
+                // Handover, then synchronization. A kickdown hands over the input torque less the
+                // inertia torque the input will need to keep pace with the new gear
+                // ([`Self::pace_torque`]), and gives it back along the sync.
+                let pace = if d > 0.0 {
+                    Self::pace_torque(fb, tr, cal)
+                } else {
+                    0.0
+                };
+                let t_full = t_ref;
+                let t_ref = t_ref - pace;
                 // The ease only in power-on downshifts: in coast upshifts (d < 0) it measured
                 // worse on the map (coast 1 -> 2 at 3/4 load 35.4 -> 39.0 m/s3, coast 4 -> 6 at
                 // 1/4 load over 1.0 s).
@@ -261,7 +271,8 @@ impl ShiftControl {
                     let hold = tr.offgoing_hold;
                     let ahead = Self::target_look_ahead(fb, tr, cal, 1.0);
                     let e = d * (Self::predicted_speed(fb, tr, cal) - target - ahead);
-                    let ff = (t_ref - hold).max(0.0);
+                    let back = t_full - pace * (1.0 - smooth_step(s / cal.downshift_sync_time));
+                    let ff = (back - hold).max(0.0);
                     let u = speed_control(&mut tr.integral, e, h, ff, 0.0, 2.0 * hi, cal);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
                     self.currents[o] = if hold > 0.0 {
@@ -279,6 +290,28 @@ impl ShiftControl {
             Phase::End | Phase::None => return self.end_phase(tr, fb, cal, h),
         }
         false
+    }
+
+    /// The inertia torque [N·m] that a kickdown's handover leaves out of the oncoming
+    /// element's share: `inertia_feedforward_downshift` times the rise of the input's
+    /// acceleration from the old gear's (at the end of the fill pulse) to the new synchronous
+    /// speed's now (`r_to` times the output's), within [0, t_ref/2]. The reference torque is
+    /// the input torque measured in the old gear, net of the inertia torque of an input keeping
+    /// pace with the vehicle there; in the new gear, with its larger ratio and the vehicle
+    /// accelerating harder, the input needs more of it, and the locked element carries that
+    /// much less. Handed the whole reference torque, the element took the difference from the
+    /// input at the end of the handover: the slip closed within some 40 ms and the output
+    /// torque rose on top of the ramp (kickdown 2 -> 1 at 3/4 load from 2000 rpm, the vehicle
+    /// at 3 m/s2 in first: a bump of 0.45 m/s2, 11.9 m/s3; with it 8.5 m/s3 in 1.013 s instead of 0.977 s). The sync gives it back along its
+    /// smooth step, so that the element locks with the whole reference torque's capacity: held
+    /// at the reduced share to the lock, four of the map's kickdowns locked twice. (Map: 462 of
+    /// 480 at 0.25 to 1.75 times the default 0.1 kg·m², one double lock at 4 times, the whole
+    /// input side.)
+    pub(super) fn pace_torque(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        let (r_from, r_to) = (Self::ratio_of(fb, tr.from), Self::ratio_of(fb, tr.to));
+        let before = r_from * tr.old_gear_output_acceleration.unwrap_or(0.0);
+        let rise = r_to * tr.output_acceleration - before;
+        (cal.inertia_feedforward_downshift * rise).clamp(0.0, 0.5 * tr.reference_torque)
     }
 
     /// Duration of the off-going-controlled inertia phase's smooth step [s]:

@@ -116,6 +116,9 @@ struct Transition {
     /// phase (where the plant gives it), from which the reduction delivered and a coast
     /// downshift's change of the sources' shortfall count.
     source_at_inertia: Option<SourceReport>,
+    /// Off-going-controlled shifts: the output's acceleration [rad/s²] (filtered) at the end of
+    /// the fill pulse, in the old gear (see `pace_torque`).
+    old_gear_output_acceleration: Option<f64>,
     /// The engine drove the gearbox when the shift began.
     power_on: bool,
     /// The oncoming element's fill has been detected (power-on downshifts, whose fill may
@@ -352,6 +355,7 @@ impl ShiftControl {
                 t.offgoing_hold,
                 t.measured_torque,
                 t.trajectory_offset.unwrap_or(0.0),
+                t.old_gear_output_acceleration.unwrap_or(0.0),
             ];
             let source_ok = t.source_at_inertia.is_none_or(|s| s.is_finite());
             if !numbers.iter().all(|x| x.is_finite()) || !source_ok {
@@ -563,6 +567,7 @@ impl ShiftControl {
             measured_torque: fb.drive_torque.abs(),
             trajectory_offset: None,
             source_at_inertia: None,
+            old_gear_output_acceleration: None,
             power_on,
             filled: false,
             broke_away: false,

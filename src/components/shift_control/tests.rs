@@ -90,6 +90,7 @@ fn kickdown(last: f64) -> Transition {
         measured_torque: 100.0,
         trajectory_offset: None,
         source_at_inertia: None,
+        old_gear_output_acceleration: None,
         power_on: true,
         filled: true,
         broke_away: true,
@@ -327,6 +328,35 @@ fn a_kickdown_with_time_to_spare_stretches_its_handover_within_the_shift_time_ta
     tr.time = cal.shift_time_target;
     let (late, _) = ShiftControl::stretched_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
     assert_eq!(late, ramp);
+}
+
+#[test]
+fn a_kickdowns_handover_leaves_out_the_inertia_torque_of_the_input_keeping_pace() {
+    // Pace torque: inertiaFeedforwardDownshift times the rise of the input's acceleration from
+    // the old gear's to the new synchronous speed's, within [0, t_ref/2].
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 150.0);
+    let cal = ShiftCalibration {
+        inertia_feedforward_downshift: 0.1,
+        ..calibration()
+    };
+    let j = cal.inertia_feedforward_downshift;
+    let pace = |before: Option<f64>, now: f64| {
+        let mut tr = kickdown(0.0);
+        tr.old_gear_output_acceleration = before;
+        tr.output_acceleration = now;
+        ShiftControl::pace_torque(&fb, &tr, &cal)
+    };
+    let (r_from, r_to) = (RATIOS[1], RATIOS[0]);
+    let expected = j * (r_to * 40.0 - r_from * 30.0);
+    assert!((pace(Some(30.0), 40.0) - expected).abs() < 1e-9);
+    assert!((pace(None, 40.0) - j * r_to * 40.0).abs() < 1e-9);
+    assert_eq!(
+        pace(Some(30.0), 10.0),
+        0.0,
+        "a slower new gear leaves nothing out"
+    );
+    assert_eq!(pace(Some(0.0), 1e6), 0.5 * kickdown(0.0).reference_torque);
 }
 
 #[test]
