@@ -1003,6 +1003,29 @@ fn inertia_feedforward_raises_a_light_upshift_oncoming_current() {
 }
 
 #[test]
+fn an_upshifts_oncoming_cap_stays_above_its_feedforward() {
+    // As above with 1.0 kg.m2: the feedforward (some 350 N.m) is above the old cap, the larger
+    // of pull_torque (here 50 N.m) and twice the load with the phase's margin; the element
+    // gets it (and the phase's margin above it for the controller), not the old cap.
+    let maps = maps();
+    let factors = [[1.0; 5]; 7];
+    let mut cal = calibration();
+    cal.inertia_feedforward = 1.0;
+    cal.pull_torque = 50.0;
+    let mut fb = feedback(&maps, &factors, 1e5, 214.0);
+    let (w_from, w_to) = ShiftControl::synchronous(&fb, &upshift_2_3(Phase::Inertia));
+    let mut tr = upshift_2_3(Phase::Inertia);
+    tr.reference_torque = 1.0;
+    tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, &cal);
+    tr.trajectory_offset = Some(0.0);
+    fb.input_speed = 0.5 * (w_from + w_to);
+    let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+    c.upshift(&mut tr, &fb, &cal, 1e-3);
+    let torque = (c.currents[Element::C3.index()] - 0.15) * 1000.0;
+    assert!(torque > 300.0, "the oncoming element carries {torque} N.m");
+}
+
+#[test]
 fn trajectory_lasts_the_speed_step_over_the_acceleration_limit() {
     let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
     // Output at 100 rad/s: 2 → 3 is a step of 100 (2.14 − 1.48) = 66 rad/s, whose trapezoid

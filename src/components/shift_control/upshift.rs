@@ -261,7 +261,14 @@ impl ShiftControl {
                 };
                 let base =
                     carried + reduction * rate + share * inertia_torque.max(margin) + shortfall;
-                let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin)).max(cal.pull_torque);
+                // The cap never holds the element below its own feedforward (with the phase's
+                // margin on it for the controller): a large speed step at a light load (power-on
+                // 2 -> 4 at zero load from 5500 rpm: 264 rad/s, some 190 N·m of inertia torque
+                // on the trajectory's flat) sat at `pull_torque` (180 N·m), the input lagged its
+                // trajectory and locked past its end, 1.003 s; with the cap above it, 0.904 s.
+                let hi = (2.0 * t_ref * (1.0 + cal.inertia_phase_margin))
+                    .max(cal.pull_torque)
+                    .max((1.0 + cal.inertia_phase_margin) * base);
                 // Once the trajectory is over, an integral that an undershoot drove negative
                 // would hold the input off synchronous: the controller starts again from the
                 // feedforward.
