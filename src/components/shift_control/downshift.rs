@@ -152,7 +152,12 @@ impl ShiftControl {
                 // A tenth of it stays down to synchronous, so that a light load gets there
                 // against the drag of the open elements (that much changes sign at the crossing).
                 let floor = 0.1 * cal.pull_torque;
-                let help = cal.pull_torque.min(fade_rate * time_to_sync).max(floor);
+                let limit = if d < 0.0 {
+                    Self::coast_help_limit(fb, tr, cal, to_go, fade_rate)
+                } else {
+                    fade_rate * time_to_sync
+                };
+                let help = cal.pull_torque.min(limit).max(floor);
                 // The demand moves at most at `downshift_torque_rate` of output torque per
                 // second (through the old gear while the off-going element transmits it,
                 // through the new one while the oncoming element helps): the torque hole opens
@@ -312,6 +317,31 @@ impl ShiftControl {
         let before = r_from * tr.old_gear_output_acceleration.unwrap_or(0.0);
         let rise = r_to * tr.output_acceleration - before;
         (cal.inertia_feedforward_downshift * rise).clamp(0.0, 0.5 * tr.reference_torque)
+    }
+
+    /// A coast upshift's help limit [N·m]: the most help that, fading at `fade_rate` [N·m/s]
+    /// from now, is gone when the input has covered `to_go` [rad/s] to synchronous, the input's
+    /// deceleration falling with the help from its present value to what the load alone gives
+    /// (T_in / J, J being `inertia_run_on_downshift`): then to_go = t (a_now + a_free) / 2 with
+    /// t = help / fade_rate, taken at `COAST_HELP_SHARE` of it. Kickdowns keep the estimate at
+    /// the present acceleration (help = fade_rate · to_go / a_now), which assumes the input
+    /// arrives as fast as it goes now: the help it leaves, holding the acceleration up, fades at
+    /// about half the rate, and its tail made the coast upshift from a high speed long (coast
+    /// 1 -> 2 at zero load from 4800 rpm, 195 rad/s: the help fading at 3.5 m/s³ of the vehicle
+    /// over 0.4 s, 1.141 s). At `COAST_HELP_SHARE` 0.8, 0.875, 0.95 and 1: the map 465, 466,
+    /// 465, 463 of 480 (at 1 a coast 2 -> 4 at 1/4 load locks twice); in kickdowns too (0.75, 0.875)
+    /// 464-465, the 2 -> 1 at 1/4 load from 1200 rpm 8.8 -> 10.9 m/s³.
+    pub(super) fn coast_help_limit(
+        fb: &Feedback,
+        tr: &Transition,
+        cal: &ShiftCalibration,
+        to_go: f64,
+        fade_rate: f64,
+    ) -> f64 {
+        let j = cal.inertia_run_on_downshift.max(1e-3);
+        let a_now = (-Self::slip_acceleration(fb, tr)).max(1.0);
+        let a_free = ((-fb.drive_torque).max(0.0) / j).min(a_now);
+        COAST_HELP_SHARE * 2.0 * fade_rate * to_go / (a_now + a_free)
     }
 
     /// Duration of the off-going-controlled inertia phase's smooth step [s]:

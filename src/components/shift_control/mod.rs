@@ -303,6 +303,10 @@ const HANDOVER_EASE_TIME: f64 = 0.04;
 /// transition 0.85 s and every one locking once.
 const PAST_END_TIME: f64 = 0.15;
 
+/// Share of the kinematic help limit a coast upshift uses (see `coast_help_limit`): below 1,
+/// the margin for the element's capacity lagging its current and the filtered acceleration.
+const COAST_HELP_SHARE: f64 = 0.875;
+
 /// Shortest torque phase of an upshift [s]: the valve and piston lag the command by some
 /// 20–30 ms, and a handover quicker than about twice that no longer follows its ramp.
 const MIN_TORQUE_PHASE_TIME: f64 = 0.05;

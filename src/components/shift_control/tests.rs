@@ -782,6 +782,32 @@ fn a_coast_upshifts_release_lasts_as_long_as_the_torque_rate_asks_within_the_tar
 }
 
 #[test]
+fn a_coast_upshifts_help_fades_with_the_deceleration_it_gives() {
+    // The help limit: COAST_HELP_SHARE of the help that fades at the rate by the time the
+    // input has covered to_go, its deceleration falling linearly from now (300 rad/s2) to what
+    // the load alone gives (40 N.m / 0.4 kg.m2 = 100 rad/s2): to_go = t (300 + 100) / 2.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let mut fb = feedback(&maps, &factors, 1e5, 150.0);
+    fb.drive_torque = -40.0;
+    let cal = ShiftCalibration {
+        inertia_run_on_downshift: 0.4,
+        ..calibration()
+    };
+    let mut tr = coast_upshift_1_2(40.0);
+    tr.input_acceleration = -300.0;
+    tr.output_acceleration = 0.0;
+    let (to_go, rate) = (50.0, 800.0);
+    let limit = ShiftControl::coast_help_limit(&fb, &tr, &cal, to_go, rate);
+    let expected = COAST_HELP_SHARE * rate * 2.0 * to_go / 400.0;
+    assert!((limit - expected).abs() < 1e-9, "{limit} vs {expected}");
+    // A load that alone decelerates the input faster than now counts as now.
+    fb.drive_torque = -400.0;
+    let limit = ShiftControl::coast_help_limit(&fb, &tr, &cal, to_go, rate);
+    let expected = COAST_HELP_SHARE * rate * 2.0 * to_go / 600.0;
+    assert!((limit - expected).abs() < 1e-9, "{limit} vs {expected}");
+}
+
+#[test]
 fn a_coast_upshifts_run_on_counts_only_the_deceleration_its_load_gives() {
     // The input decelerating at 600 rad/s2 with the oncoming element's help, 100 N.m of load:
     // once the help is gone the off-going element has only the load's 100 / 0.4 = 250 rad/s2
