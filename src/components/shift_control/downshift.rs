@@ -276,9 +276,25 @@ impl ShiftControl {
                     let hold = tr.offgoing_hold;
                     let ahead = Self::target_look_ahead(fb, tr, cal, 1.0);
                     let e = d * (Self::predicted_speed(fb, tr, cal) - target - ahead);
+                    // In a kickdown the element's load is the reference torque, or the input
+                    // torque now where it has grown since (a hybrid controller moving torque
+                    // from the MG to the engine in the middle of the shift: WLTC at 685 s, a
+                    // 2 -> 1 begun at some 30 N·m of input torque reaches its lock at 114).
+                    let t_full = if d > 0.0 {
+                        t_full.max(fb.drive_torque)
+                    } else {
+                        t_full
+                    };
                     let back = t_full - pace * (1.0 - smooth_step(s / cal.downshift_sync_time));
                     let ff = (back - hold).max(0.0);
-                    let u = speed_control(&mut tr.integral, e, h, ff, 0.0, 2.0 * hi, cal);
+                    // The speed controller adds to the feedforward (it decelerates the slip) but
+                    // in a kickdown does not take the element below it: the slip, riding on the
+                    // input's torsional swing, had the controller's demand swing with it down to
+                    // the kiss point, and the slip closed late (kickdowns 20 to 50 ms longer:
+                    // 2 -> 1 at 3/4 load from 2000 rpm 1.013 s, 0.990 with the floor) or the
+                    // element locked in a trough of its capacity and slipped again.
+                    let floor = if d > 0.0 { ff.min(2.0 * hi) } else { 0.0 };
+                    let u = speed_control(&mut tr.integral, e, h, ff, floor, 2.0 * hi, cal);
                     self.currents[n] = Self::controlled_current(fb, tr.to, on, u);
                     self.currents[o] = if hold > 0.0 {
                         Self::controlled_current(fb, tr.from, off, hold)

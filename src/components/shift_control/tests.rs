@@ -938,6 +938,28 @@ fn after_the_handover_the_off_going_element_lets_go_at_the_torque_rate() {
 }
 
 #[test]
+fn a_kickdowns_sync_holds_the_oncoming_element_at_least_at_its_load() {
+    // Kickdown 2 -> 1 in its sync, the off-going element open, the input already below the
+    // sync target (the controller would take capacity off): the oncoming B2 stays at the
+    // current of its load, the larger of the reference torque (100 N.m) and the input torque
+    // now (150 N.m, grown since the start).
+    let (cal, maps, factors) = (calibration(), maps(), [[1.0; 5]; 7]);
+    let mut fb = feedback(&maps, &factors, 1e5, RATIOS[0] * 100.0 - 5.0);
+    fb.drive_torque = 150.0;
+    let mut tr = kickdown(0.0);
+    (tr.phase, tr.phase_time, tr.offgoing_hold) = (Phase::Torque, 1.0, 0.0);
+    let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+    c.downshift(&mut tr, &fb, &cal, 1e-3);
+    let b2 = Element::B2.index();
+    let expected = ShiftControl::controlled_current(&fb, Gear::Forward(1), Element::B2, 150.0);
+    assert!(
+        (c.currents[b2] - expected).abs() < 1e-9,
+        "{} vs {expected}",
+        c.currents[b2]
+    );
+}
+
+#[test]
 fn an_engaging_element_that_locks_goes_to_its_holding_current() {
     // Lock -> 1st at standstill: B2 engages (C2 stays, C1 and C3 let go). In the fill, B2
     // is at the fill pulse's current until it locks, then at its holding current (the fill
