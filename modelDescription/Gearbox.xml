@@ -852,7 +852,7 @@
       <Integer />
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="torqueReductionRequest" valueReference="192" description="Engine torque reduction asked during the inertia phase of a power-on upshift; negative: a torque increase asked of the input's torque source during the inertia phase of a coast downshift (shift.inertiaCoastDownshiftAssist)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torqueReductionRequest" valueReference="192" description="Engine torque reduction asked during the inertia phase of a power-on upshift; negative: a torque increase asked of the input's torque source during the inertia phase of a coast downshift (shift.inertiaCoastDownshiftAssist) or a power-on downshift (shift.downshiftAssistRatio)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 193 -->
@@ -1210,6 +1210,10 @@
     <!-- 291 -->
     <ScalarVariable name="shift.downshiftHandoverStretch" valueReference="291" description="Power-on downshifts: the largest factor by which the handover's ramp (the output torque going to the new gear's at shift.downshiftTorqueRate) lengthens where the shift would still end by shift.shiftTimeTarget, with the sync (shift.downshiftSyncTime) and the end (shift.endTime) to follow: a kickdown with time to spare hands over at a lower rate, a lower jerk, and one without hands over at the full rate (1: always the full rate) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="1.0" max="5.0" start="1.1"/>
+    </ScalarVariable>
+    <!-- 292 -->
+    <ScalarVariable name="shift.downshiftAssistRatio" valueReference="292" description="Power-on downshifts (kickdowns): the torque asked of the torque source in the inertia phase, per N·m of help the oncoming element gives (the help pulls the input up with the vehicle's energy while the engine's torque alone cannot raise it in time, and deepens the torque hole), as a negative torqueReductionRequest: a source that adds it (in a hybrid the MG) raises the input with less help, so that a kickdown from a high speed is over sooner; the help fades before synchronous, and the request with it. In the HybridVehicle the plant adds it to the MG torque within the MG's and the battery's limits; 0: no request (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="10.0" start="2.0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -1354,7 +1354,7 @@
       <Integer />
     </ScalarVariable>
     <!-- 300 -->
-    <ScalarVariable name="torqueReductionRequest" valueReference="300" description="Engine torque reduction asked by the gearbox during the inertia phase of a power-on upshift (the torque increase a coast downshift asks, gearbox.shift.inertiaCoastDownshiftAssist, goes to the MG within the plant, added to mgTorqueRequest, and is not output here)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torqueReductionRequest" valueReference="300" description="Engine torque reduction asked by the gearbox during the inertia phase of a power-on upshift (the torque increase a coast downshift or a kickdown asks, gearbox.shift.inertiaCoastDownshiftAssist and gearbox.shift.downshiftAssistRatio, goes to the MG within the plant, added to mgTorqueRequest, and is not output here)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 301 -->
@@ -1876,6 +1876,10 @@
     <!-- 501 -->
     <ScalarVariable name="gearbox.shift.downshiftHandoverStretch" valueReference="501" description="Power-on downshifts: the largest factor by which the handover's ramp (the output torque going to the new gear's at gearbox.shift.downshiftTorqueRate) lengthens where the shift would still end by gearbox.shift.shiftTimeTarget, with the sync (gearbox.shift.downshiftSyncTime) and the end (gearbox.shift.endTime) to follow: a kickdown with time to spare hands over at a lower rate, a lower jerk, and one without hands over at the full rate (1: always the full rate) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="1.0" max="5.0" start="1.1"/>
+    </ScalarVariable>
+    <!-- 502 -->
+    <ScalarVariable name="gearbox.shift.downshiftAssistRatio" valueReference="502" description="Power-on downshifts (kickdowns): the torque asked of the torque source in the inertia phase, per N·m of help the oncoming element gives (the help pulls the input up with the vehicle's energy while the engine's torque alone cannot raise it in time, and deepens the torque hole), as a torque increase of the MG (not in torqueReductionRequest, which carries only the engine's reduction): the MG raises the input with less help, so that a kickdown from a high speed is over sooner; the help fades before synchronous, and the request with it. the plant adds it to the MG torque within the MG's and the battery's limits; 0: none (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="10.0" start="2.0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -75,6 +75,7 @@ macro_rules! read_shift_settings {
                 torque_margin: values.real(s::TORQUE_MARGIN),
                 breakaway_margin: values.real(s::BREAKAWAY_MARGIN),
                 downshift_handover_stretch: values.real(s::DOWNSHIFT_HANDOVER_STRETCH),
+                downshift_assist_ratio: values.real(s::DOWNSHIFT_ASSIST_RATIO),
                 inertia_phase_margin: values.real(s::INERTIA_PHASE_MARGIN),
                 inertia_phase_timeout: values.real(s::INERTIA_PHASE_TIMEOUT),
                 end_time: values.real(s::END_TIME),

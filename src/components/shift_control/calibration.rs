@@ -20,6 +20,9 @@ pub struct ShiftCalibration {
     /// Power-on downshifts: the largest factor by which the handover's ramp lengthens where
     /// the shift still ends by `shift_time_target` (1: always at `downshift_torque_rate`).
     pub downshift_handover_stretch: f64,
+    /// Power-on downshifts: torque asked of the torque source in the inertia phase (a negative
+    /// `torque_reduction_request`) per N·m of help the oncoming element gives (0: none).
+    pub downshift_assist_ratio: f64,
     /// Feedforward of the oncoming element in the inertia phase of oncoming-controlled shifts,
     /// at the steepest point of the trajectory, as a fraction of the reference torque.
     pub inertia_phase_margin: f64,

@@ -168,6 +168,37 @@ impl ShiftControl {
                 } else {
                     Self::rate_band(fb, tr, cal, h, -help, hi)
                 };
+                // A kickdown asks the torque source (in a hybrid the MG) for
+                // `downshift_assist_ratio` times the help the oncoming element gives beyond its
+                // floor (its last demand below zero), as a negative torque reduction: the source
+                // then raises the input with less of the vehicle's energy and the input gets
+                // there sooner. While the off-going element slips the source's torque reaches
+                // only the input, not the output. The request follows the help, which fades
+                // before synchronous, so it is gone when the handover starts (what is left fades
+                // there at the help's rate). (Kickdowns from 3000 rpm at 1/4 load: 2 -> 1
+                // 1.082 -> 0.953 s, 4 -> 2 1.073 -> 0.953 s; ratio 1, 1.5, 2, 3: the map 469,
+                // 469, 470, 469 of 480.) Three guards: a multiple of the help given, not of its
+                // limit (what the element may give), since where the engine raises the input
+                // alone no help is given, and an assist sized by the limit ran the input ahead
+                // of its trajectory (6 -> 5 at 3/4 load from 1200 rpm: 0.78 -> 1.08 s); the floor
+                // left out, which stays to synchronous and whose multiple the element then had to
+                // take at the lock; and the request moving at most at the ratio times the help's
+                // fade rate, and falling while the flare guard holds the input: on the Gearbox
+                // rig, whose engine gets the request a step late, the assist and the speed
+                // controller's demand swung against each other (40 N·m within 4 ms), and a 6 -> 5
+                // at 30 N·m from 2000 rpm crept into synchronous with help left and locked
+                // twice.
+                if d > 0.0 && cal.downshift_assist_ratio > 0.0 {
+                    let wanted = if flare > 0.0 {
+                        0.0
+                    } else {
+                        cal.downshift_assist_ratio * (-tr.last_demand - floor).max(0.0)
+                    };
+                    let now = (-self.torque_reduction_request).max(0.0);
+                    let step = cal.downshift_assist_ratio * fade_rate * h;
+                    let assist = now + (wanted - now).clamp(-step, step);
+                    self.torque_reduction_request = -assist;
+                }
                 let u = speed_control(&mut tr.integral, e, h, base, lo, up, cal);
                 tr.last_demand = u;
                 self.currents[o] = Self::controlled_current(fb, tr.from, off, u.max(0.0));
@@ -205,6 +236,11 @@ impl ShiftControl {
                 }
             }
             Phase::Torque => {
+                if d > 0.0 && self.torque_reduction_request < 0.0 {
+                    let rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
+                    self.torque_reduction_request =
+                        (self.torque_reduction_request + rate * h).min(0.0);
+                }
                 // Handover, then synchronization. A kickdown hands over the input torque less the
                 // inertia torque the input will need to keep pace with the new gear
                 // ([`Self::pace_torque`]), and gives it back along the sync.

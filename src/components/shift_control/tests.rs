@@ -13,6 +13,7 @@ fn calibration() -> ShiftCalibration {
         torque_margin: 0.2,
         breakaway_margin: 0.05,
         downshift_handover_stretch: 1.0,
+        downshift_assist_ratio: 0.0,
         inertia_phase_margin: 0.6,
         inertia_phase_timeout: 1.5,
         end_time: 0.15,
@@ -935,6 +936,50 @@ fn after_the_handover_the_off_going_element_lets_go_at_the_torque_rate() {
     }
     assert_eq!(tr.offgoing_hold, 0.0);
     assert_eq!(c.currents[b2], 0.0);
+}
+
+#[test]
+fn a_kickdown_asks_the_source_for_its_assist_ratio_times_the_help() {
+    // Inertia phase: the last demand -40 N.m (the oncoming element helping) asks the source for
+    // 1.5 x (40 - the help's floor, a tenth of pullTorque) N.m (a negative torque reduction),
+    // moving towards it at most at 1.5 x the help's fade rate (downshiftTorqueRate / r_new);
+    // a positive demand (the off-going element holding) asks for nothing. In the handover the
+    // request fades at the help's rate.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let cal = ShiftCalibration {
+        downshift_assist_ratio: 1.5,
+        ..calibration()
+    };
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let wanted = 1.5 * (40.0 - 0.1 * cal.pull_torque);
+    let fade = cal.downshift_torque_rate / RATIOS[0] * 1e-3;
+    let request = |last: f64, before: f64| {
+        let mut tr = kickdown(last);
+        tr.phase_time = 0.05;
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.torque_reduction_request = before;
+        c.downshift(&mut tr, &fb, &cal, 1e-3);
+        c.torque_reduction_request
+    };
+    assert!(
+        wanted > 1.5 * fade,
+        "the test needs a request beyond one step"
+    );
+    let r = request(-40.0, -wanted);
+    assert!((r + wanted).abs() < 1e-9, "held at the request: {r}");
+    let r = request(-40.0, 0.0);
+    assert!((r + 1.5 * fade).abs() < 1e-9, "rises by one step: {r}");
+    let r = request(30.0, -wanted);
+    assert!(
+        (r + wanted - 1.5 * fade).abs() < 1e-9,
+        "falls by one step: {r}"
+    );
+    let mut tr = kickdown(0.0);
+    (tr.phase, tr.phase_time) = (Phase::Torque, 0.01);
+    let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+    c.torque_reduction_request = -60.0;
+    c.downshift(&mut tr, &fb, &cal, 1e-3);
+    assert!((c.torque_reduction_request - (-60.0 + fade)).abs() < 1e-9);
 }
 
 #[test]

@@ -457,11 +457,12 @@ impl HybridVehicle {
         self.aux_power = self.battery_params.auxiliary_power.min(p_dis);
         self.check_soc_window(p_dis, p_chg, t_end, log);
         self.mg_range = self.mg_torque_range(h, p_dis - self.aux_power, p_chg + self.aux_power);
-        // The gearbox control's torque increase in a coast downshift's inertia phase (a negative
-        // torque reduction, asked at the last internal step) goes to the MG within the plant,
-        // as a transmission controller's request reaches the motor inverter: through the master
-        // it would arrive one to two communication steps late, and its end would then meet the
-        // oncoming element's lock (WLTC coast 3 -> 2 downshifts: 11 -> 38 m/s³).
+        // The gearbox control's torque increase in a coast downshift's or a kickdown's inertia
+        // phase (a negative torque reduction, asked at the last internal step) goes to the MG
+        // within the plant, as a transmission controller's request reaches the motor inverter:
+        // through the master it would arrive one to two communication steps late, and its end
+        // would then meet the oncoming element's lock (WLTC coast 3 -> 2 downshifts:
+        // 11 -> 38 m/s³).
         let assist = (-self.transmission.control.torque_reduction_request).max(0.0);
         let request = values.real(vars::MG_TORQUE_REQUEST) + assist;
         self.mg_torque = request.clamp(self.mg_range.0, self.mg_range.1);
@@ -469,7 +470,7 @@ impl HybridVehicle {
         if limited && !self.mg_limited {
             log_warning!(
                 log,
-                "t = {t_end:.4} s: MG torque request {request:.1} N·m (with {assist:.1} N·m the gearbox asks in a coast downshift) limited to {:.1} N·m (range [{:.1}, {:.1}] from machine and battery limits)",
+                "t = {t_end:.4} s: MG torque request {request:.1} N·m (with {assist:.1} N·m the gearbox asks for in a shift's inertia phase) limited to {:.1} N·m (range [{:.1}, {:.1}] from machine and battery limits)",
                 self.mg_torque,
                 self.mg_range.0,
                 self.mg_range.1
