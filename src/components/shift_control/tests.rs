@@ -1068,27 +1068,32 @@ fn inertia_feedforward_is_the_inertia_times_the_trajectory_acceleration() {
     assert!(early < 0.05 * plain, "{early} vs {plain}");
 }
 
+/// The oncoming C3's current of a power-on 2 -> 3 at 1 N.m, halfway along its trajectory and on
+/// it (no speed error), in the first step with `cal`.
+fn light_upshift_oncoming_current(cal: &ShiftCalibration) -> f64 {
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let mut fb = feedback(&maps, &factors, 1e5, 214.0);
+    let (w_from, w_to) = ShiftControl::synchronous(&fb, &upshift_2_3(Phase::Inertia));
+    let mut tr = upshift_2_3(Phase::Inertia);
+    tr.reference_torque = 1.0;
+    tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, cal);
+    // On the trajectory, which started at the old synchronous speed.
+    tr.trajectory_offset = Some(0.0);
+    fb.input_speed = 0.5 * (w_from + w_to);
+    let mut c = ShiftControl::new(Gear::Forward(2), cal);
+    c.upshift(&mut tr, &fb, cal, 1e-3);
+    c.currents[Element::C3.index()]
+}
+
 #[test]
 fn inertia_feedforward_raises_a_light_upshift_oncoming_current() {
     // Power-on 2 -> 3 at hardly any load, halfway along its trajectory and on it (no
     // speed error): with the feedforward the oncoming element carries J times the
     // trajectory's acceleration, far above the load-scaled margin.
-    let maps = maps();
-    let factors = [[1.0; 5]; 7];
     let current = |j: f64| {
         let mut cal = calibration();
         cal.inertia_feedforward = j;
-        let mut fb = feedback(&maps, &factors, 1e5, 214.0);
-        let (w_from, w_to) = ShiftControl::synchronous(&fb, &upshift_2_3(Phase::Inertia));
-        let mut tr = upshift_2_3(Phase::Inertia);
-        tr.reference_torque = 1.0;
-        tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, &cal);
-        // On the trajectory, which started at the old synchronous speed.
-        tr.trajectory_offset = Some(0.0);
-        fb.input_speed = 0.5 * (w_from + w_to);
-        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
-        c.upshift(&mut tr, &fb, &cal, 1e-3);
-        c.currents[Element::C3.index()]
+        light_upshift_oncoming_current(&cal)
     };
     let (without, with) = (current(0.0), current(0.2));
     // 0.2 kg.m2 x 1.67 x 66 rad/s / 0.314 s = 70 N.m: 0.07 A more on the 1000 N.m/A map.
@@ -1100,21 +1105,10 @@ fn an_upshifts_oncoming_cap_stays_above_its_feedforward() {
     // As above with 1.0 kg.m2: the feedforward (some 350 N.m) is above the old cap, the larger
     // of pull_torque (here 50 N.m) and twice the load with the phase's margin; the element
     // gets it (and the phase's margin above it for the controller), not the old cap.
-    let maps = maps();
-    let factors = [[1.0; 5]; 7];
     let mut cal = calibration();
     cal.inertia_feedforward = 1.0;
     cal.pull_torque = 50.0;
-    let mut fb = feedback(&maps, &factors, 1e5, 214.0);
-    let (w_from, w_to) = ShiftControl::synchronous(&fb, &upshift_2_3(Phase::Inertia));
-    let mut tr = upshift_2_3(Phase::Inertia);
-    tr.reference_torque = 1.0;
-    tr.phase_time = 0.5 * ShiftControl::trajectory_time(&fb, &tr, &cal);
-    tr.trajectory_offset = Some(0.0);
-    fb.input_speed = 0.5 * (w_from + w_to);
-    let mut c = ShiftControl::new(Gear::Forward(2), &cal);
-    c.upshift(&mut tr, &fb, &cal, 1e-3);
-    let torque = (c.currents[Element::C3.index()] - 0.15) * 1000.0;
+    let torque = (light_upshift_oncoming_current(&cal) - 0.15) * 1000.0;
     assert!(torque > 300.0, "the oncoming element carries {torque} N.m");
 }
 
