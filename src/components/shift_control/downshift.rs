@@ -196,7 +196,7 @@ impl ShiftControl {
                     };
                     let now = (-self.torque_reduction_request).max(0.0);
                     let step = cal.downshift_assist_ratio * fade_rate * h;
-                    let assist = now + (wanted - now).clamp(-step, step);
+                    let assist = now + (wanted - now).max(-step).min(step);
                     self.torque_reduction_request = -assist;
                 }
                 let u = speed_control(&mut tr.integral, e, h, base, lo, up, cal);
@@ -368,7 +368,9 @@ impl ShiftControl {
         let (r_from, r_to) = (Self::ratio_of(fb, tr.from), Self::ratio_of(fb, tr.to));
         let before = r_from * tr.old_gear_output_acceleration.unwrap_or(0.0);
         let rise = r_to * tr.output_acceleration - before;
-        (cal.inertia_feedforward_downshift * rise).clamp(0.0, 0.5 * tr.reference_torque)
+        (cal.inertia_feedforward_downshift * rise)
+            .min(0.5 * tr.reference_torque)
+            .max(0.0)
     }
 
     /// A coast upshift's help limit [N·m]: the most help that, fading at `fade_rate` [N·m/s]

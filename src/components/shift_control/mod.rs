@@ -368,6 +368,15 @@ impl ShiftControl {
                         .into(),
                 );
             }
+            // The torques a shift is sized by are magnitudes: the control's bounds (a margin
+            // band of ± the reference torque, a cap at half of it) take them as such.
+            let torques = [t.reference_torque, t.measured_torque];
+            if !torques.iter().all(|x| x.is_finite() && *x >= 0.0) {
+                return Err(format!(
+                    "shift control: the state's reference torque {} N·m or measured torque {} N·m is not a finite magnitude (>= 0)",
+                    t.reference_torque, t.measured_torque
+                ));
+            }
             // A swap's rules need both elements (see `Transition::swapped`).
             if t.kind != Kind::Engagement && (t.offgoing.is_none() || t.oncoming.is_none()) {
                 return Err(

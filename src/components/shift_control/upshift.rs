@@ -255,7 +255,7 @@ impl ShiftControl {
                 // what the sources gave then.
                 let shortfall = match (dir < 0.0, fb.source, tr.source_at_inertia) {
                     (true, Some(now), Some(start)) => {
-                        (now.shortfall - start.shortfall).clamp(-t_ref, t_ref)
+                        (now.shortfall - start.shortfall).max(-t_ref).min(t_ref)
                     }
                     _ => 0.0,
                 };

@@ -172,10 +172,12 @@ impl HybridController {
             .driver
             .wheel_torque(&self.driver_params, target, speed, h);
         let plant_gear = values.integer(vars::GEAR);
+        // A driving gear for the ratio: the plant's, else the schedule's (which the TCU keeps
+        // within 1..=6; clamped too, so that no gear can index outside the ratio table).
         let gear = if (1..=6).contains(&plant_gear) {
             plant_gear
         } else {
-            self.tcu.gear
+            self.tcu.gear.clamp(1, 6)
         };
         let input_per_wheel = 1.0 / (self.tcu_params.ratio[(gear - 1) as usize] * self.final_drive);
         let inputs = Inputs {
@@ -242,7 +244,10 @@ impl Model for HybridController {
         same("tcu_params", &self.tcu_params, &r.tcu_params)?;
         same("hcu_params", &self.hcu_params, &r.hcu_params)?;
         same("final_drive", &self.final_drive, &r.final_drive)?;
-        within("tcu.gear", f64::from(self.tcu.gear), -1.0, 6.0)
+        // The schedule's gear is a driving gear: the TCU starts in 1st and steps within 1..=6
+        // (a crafted state with 0 indexed the ratio table at -1: found by the fuzz target
+        // state_then_step).
+        within("tcu.gear", f64::from(self.tcu.gear), 1.0, 6.0)
     }
 
     fn initialize(
