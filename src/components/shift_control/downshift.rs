@@ -236,10 +236,8 @@ impl ShiftControl {
                 }
             }
             Phase::Torque => {
-                if d > 0.0 && self.torque_reduction_request < 0.0 {
-                    let rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
-                    self.torque_reduction_request =
-                        (self.torque_reduction_request + rate * h).min(0.0);
+                if d > 0.0 {
+                    self.fade_assist(tr, fb, cal, h);
                 }
                 // Handover, then synchronization. A kickdown hands over the input torque less the
                 // inertia torque the input will need to keep pace with the new gear

@@ -825,10 +825,7 @@ impl ShiftControl {
         cal: &ShiftCalibration,
         h: f64,
     ) -> bool {
-        if self.torque_reduction_request < 0.0 {
-            let rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
-            self.torque_reduction_request = (self.torque_reduction_request + rate * h).min(0.0);
-        }
+        self.fade_assist(tr, fb, cal, h);
         let (off, on) = (
             tr.offgoing.expect("off-going"),
             tr.oncoming.expect("oncoming"),
@@ -843,6 +840,16 @@ impl ShiftControl {
             cal.end_time,
         );
         tr.phase_time >= cal.end_time
+    }
+
+    /// Fades a torque increase asked of the source (a negative `torque_reduction_request`: a
+    /// coast downshift's or a kickdown's assist) at `downshift_torque_rate` of output torque
+    /// through the new gear.
+    fn fade_assist(&mut self, tr: &Transition, fb: &Feedback, cal: &ShiftCalibration, h: f64) {
+        if self.torque_reduction_request < 0.0 {
+            let rate = cal.downshift_torque_rate / Self::ratio_of(fb, tr.to);
+            self.torque_reduction_request = (self.torque_reduction_request + rate * h).min(0.0);
+        }
     }
 
     fn engagement(
