@@ -1212,8 +1212,16 @@
       <Real unit="1" min="1.0" max="5.0" start="1.1"/>
     </ScalarVariable>
     <!-- 292 -->
-    <ScalarVariable name="shift.downshiftAssistRatio" valueReference="292" description="Power-on downshifts (kickdowns): the torque asked of the torque source in the inertia phase, per N·m of help the oncoming element gives (the help pulls the input up with the vehicle's energy while the engine's torque alone cannot raise it in time, and deepens the torque hole), as a negative torqueReductionRequest: a source that adds it (in a hybrid the MG) raises the input with less help, so that a kickdown from a high speed is over sooner; the help fades before synchronous, and the request with it. In the HybridVehicle the plant adds it to the MG torque within the MG's and the battery's limits; 0: no request (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="shift.downshiftAssistRatio" valueReference="292" description="Power-on downshifts (kickdowns): the torque asked of the torque source in the inertia phase, per N·m of help the oncoming element gives (the help pulls the input up with the vehicle's energy while the engine's torque alone cannot raise it in time, and deepens the torque hole), as a negative torqueReductionRequest: a source that adds it (in a hybrid the MG) raises the input with less help, so that a kickdown from a high speed is over sooner; the help fades before synchronous, and the request with it. The source is also asked for the torque the off-going element's speed control wants to let go of and cannot in time (its demand below the band of its rate limit or of the help's) while the input lags its trajectory, which goes as the input catches up. In the HybridVehicle the plant adds it to the MG torque within the MG's and the battery's limits; 0: no request (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="10.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- 293 -->
+    <ScalarVariable name="shift.downshiftHandoverBoost" valueReference="293" description="Power-on downshifts: the largest factor by which the handover's rate rises above shift.downshiftTorqueRate where the shift would otherwise end after shift.shiftTimeLimit, with the sync and the end to follow: a kickdown short of time trades jerk for time, and only then (1: never above the rate) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="1.0" max="5.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- 294 -->
+    <ScalarVariable name="shift.shiftTimeLimit" valueReference="294" description="Power-on downshifts: time from the demand by which the shift should be over at the latest, its sync (shift.downshiftSyncTime) and end (shift.endTime) included; a handover that would end it later runs faster, up to shift.downshiftHandoverBoost times shift.downshiftTorqueRate (where shift.shiftTimeTarget is the time a kickdown with time to spare stretches its handover to) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="5.0" start="0.95"/>
     </ScalarVariable>
   </ModelVariables>
 

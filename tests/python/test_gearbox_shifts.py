@@ -196,7 +196,7 @@ def test_no_tie_up_during_the_loop(loop):
 def test_torque_reduction_only_in_upshift_inertia_phase(loop, i):
     """Spec section 3: during the inertia phase (of an upshift) the control asks the engine for
     a torque reduction, torqueReductionFraction 0.4 x the input torque at the shift start; at no
-    other time. Power-on downshifts need the engine to speed up: no reduction."""
+    other time. Power-on downshifts need the engine to speed up: no reduction (at most an increase)."""
     res, shifts = loop
     s = shifts[i]
     k0 = int(round(SEQUENCE[i][0] / H))
@@ -219,7 +219,10 @@ def test_torque_reduction_only_in_upshift_inertia_phase(loop, i):
             f"start = {expected:.2f} N m (2 %): {during.min():.2f}..{during.max():.2f}"
         )
     else:
-        assert np.all(red == 0.0), f"{name}: a power-on downshift must not ask for a torque reduction: max {red.max()}"
+        # A negative request is no reduction but the kickdown's assist, a torque increase asked
+        # of the source (shift.downshiftAssistRatio), which this rig's constant-torque engine
+        # does not follow.
+        assert np.all(red <= 0.0), f"{name}: a power-on downshift must not ask for a torque reduction: max {red.max()}"
 
 
 # --------------------------------------------------------------------------------------------

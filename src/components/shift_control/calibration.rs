@@ -20,6 +20,10 @@ pub struct ShiftCalibration {
     /// Power-on downshifts: the largest factor by which the handover's ramp lengthens where
     /// the shift still ends by `shift_time_target` (1: always at `downshift_torque_rate`).
     pub downshift_handover_stretch: f64,
+    /// Power-on downshifts: the largest factor by which the handover's rate rises above
+    /// `downshift_torque_rate` where the shift would otherwise end after `shift_time_limit`
+    /// (1: never above it).
+    pub downshift_handover_boost: f64,
     /// Power-on downshifts: torque asked of the torque source in the inertia phase (a negative
     /// `torque_reduction_request`) per N·m of help the oncoming element gives (0: none).
     pub downshift_assist_ratio: f64,
@@ -92,6 +96,10 @@ pub struct ShiftCalibration {
     /// Upshifts and coast downshifts: time from the demand by which a trajectory lengthened
     /// for `inertia_torque_rate` ends, with its ease and the end phase [s].
     pub shift_time_target: f64,
+    /// Power-on downshifts: time from the demand by which the shift should be over at the
+    /// latest, with its sync and end phase [s]: a handover that would end it later runs faster,
+    /// up to `downshift_handover_boost` times `downshift_torque_rate`.
+    pub shift_time_limit: f64,
     /// The input-side inertia the control assumes [kg·m²]: with it the off-going element's
     /// speed control foresees the input's run-on while its torque comes back (power-on
     /// downshifts and coast upshifts, see `run_on`; 0: no run-on guard), a coast upshift's

@@ -188,11 +188,22 @@ impl ShiftControl {
                 // controller's demand swung against each other (40 N·m within 4 ms), and a 6 -> 5
                 // at 30 N·m from 2000 rpm crept into synchronous with help left and locked
                 // twice.
+                //
+                // It also asks for what the off-going element cannot let go of in time: the
+                // speed controller's demand below its band (the torque hole opening at the rate
+                // limit, or the help at its limit) while the input lags its trajectory. A
+                // large speed step at a high load (2 -> 1 from 3000 rpm at 3/4 load: 277 rad/s,
+                // the engine's 247 N·m alone) held the demand at the band's edge and the input
+                // behind for half the phase; the MG's torque then reaches the input, and the
+                // request goes as the input catches up (2 -> 1 at 1/2 and 3/4 load from
+                // 3000 rpm: 1.049 -> 0.98 s, 1.105 -> 1.02 s).
                 if d > 0.0 && cal.downshift_assist_ratio > 0.0 {
+                    let cut_off = (lo - unclamped_demand(tr.integral, e, h, base, cal)).max(0.0);
                     let wanted = if flare > 0.0 {
                         0.0
                     } else {
-                        cal.downshift_assist_ratio * (-tr.last_demand - floor).max(0.0)
+                        (cal.downshift_assist_ratio * (-tr.last_demand - floor).max(0.0))
+                            .max(cut_off)
                     };
                     let now = (-self.torque_reduction_request).max(0.0);
                     let step = cal.downshift_assist_ratio * fade_rate * h;
@@ -530,8 +541,16 @@ impl ShiftControl {
     /// 8 m/s³ of the default vehicle) with the driveline's first mode on top peaked just past
     /// 10 m/s³ where the input had reached its new speed early (3 -> 2 at 1/2 and 3/4 load from
     /// 3000 rpm, 6 -> 4 at 3/4 load: 10.2 to 10.6 m/s³ in 0.80 to 0.85 s; at the default 1.1,
-    /// 9.8 to 10.3 m/s³ in 0.81 to 0.86 s; at 1.3, 8.9 to 9.6 m/s³ in 0.85 to 0.89 s). The
-    /// handover's start is the phase's (it is constant through it).
+    /// 9.8 to 10.3 m/s³ in 0.81 to 0.86 s; at 1.3, 8.9 to 9.6 m/s³ in 0.85 to 0.89 s).
+    ///
+    /// The other way, a kickdown that would end after `shift_time_limit` shortens its ramp so
+    /// that it ends by the limit, down to the ramp over `downshift_handover_boost` (and never
+    /// below `downshift_torque_phase_time`): a trade of jerk for time only where the time is
+    /// short. (The default vehicle's 2 -> 1 from 3000 rpm at 3/4 and full load: 1.02 -> 0.98 s
+    /// and 1.04 -> 1.00 s; with the boost from the shift time target instead of the limit,
+    /// kickdowns that end between 0.85 and 1.0 s anyway went rougher, 2 -> 1 at 3/4 load from
+    /// 2000 rpm 9.2 -> 10.8 m/s³.) The handover's start is the phase's (it is constant through
+    /// it).
     pub(super) fn stretched_handover(
         fb: &Feedback,
         tr: &Transition,
@@ -540,13 +559,18 @@ impl ShiftControl {
     ) -> (f64, f64) {
         let (ramp, total) = Self::downshift_handover(fb, tr, cal, ease);
         let started = tr.time - tr.phase_time;
-        let budget = cal.shift_time_target
-            - started
-            - (total - ramp)
-            - cal.downshift_sync_time
-            - cal.end_time;
-        let stretched = budget.clamp(ramp, ramp * cal.downshift_handover_stretch.max(1.0));
-        (stretched, total + stretched - ramp)
+        let after = (total - ramp) + cal.downshift_sync_time + cal.end_time;
+        let budget = cal.shift_time_target - started - after;
+        let limit = cal.shift_time_limit - started - after;
+        let fitted = if limit < ramp {
+            let boosted = ramp / cal.downshift_handover_boost.max(1.0);
+            limit
+                .max(boosted)
+                .max(cal.downshift_torque_phase_time.min(ramp))
+        } else {
+            budget.clamp(ramp, ramp * cal.downshift_handover_stretch.max(1.0))
+        };
+        (fitted, total + fitted - ramp)
     }
 
     /// The time the handover's torque step takes at `downshift_torque_rate` of output torque

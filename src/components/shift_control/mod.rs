@@ -70,7 +70,8 @@ mod upshift;
 pub use calibration::ShiftCalibration;
 pub use capacity_map::{last_before, CapacityMap};
 use profiles::{
-    eased_ramp, ramp, smooth_step, smooth_step_rate, speed_control, SMOOTH_STEP_PEAK_RATIO,
+    eased_ramp, ramp, smooth_step, smooth_step_rate, speed_control, unclamped_demand,
+    SMOOTH_STEP_PEAK_RATIO,
 };
 
 /// Phase numbers of the interface.

@@ -66,7 +66,7 @@ pub(super) fn speed_control(
     cal: &ShiftCalibration,
 ) -> f64 {
     let candidate = *integral + e * h;
-    let u = base + cal.slip_control_gain * e + cal.slip_control_integral_gain * candidate;
+    let u = unclamped_demand(*integral, e, h, base, cal);
     if u > hi {
         if e < 0.0 {
             *integral = candidate;
@@ -81,4 +81,16 @@ pub(super) fn speed_control(
         *integral = candidate;
         u
     }
+}
+
+/// What [`speed_control`] would ask before its clamp, for the same state: where a limit cuts it
+/// off, the difference is the torque the controller wants and the element cannot give.
+pub(super) fn unclamped_demand(
+    integral: f64,
+    e: f64,
+    h: f64,
+    base: f64,
+    cal: &ShiftCalibration,
+) -> f64 {
+    base + cal.slip_control_gain * e + cal.slip_control_integral_gain * (integral + e * h)
 }

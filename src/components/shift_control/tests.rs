@@ -13,6 +13,7 @@ fn calibration() -> ShiftCalibration {
         torque_margin: 0.2,
         breakaway_margin: 0.05,
         downshift_handover_stretch: 1.0,
+        downshift_handover_boost: 1.0,
         downshift_assist_ratio: 0.0,
         inertia_phase_margin: 0.6,
         inertia_phase_timeout: 1.5,
@@ -41,6 +42,7 @@ fn calibration() -> ShiftCalibration {
         inertia_phase_ease_time: 0.0,
         inertia_torque_rate: 0.0,
         shift_time_target: 0.85,
+        shift_time_limit: 0.95,
         inertia_run_on_downshift: 0.0,
         inertia_coast_downshift_assist: 0.0,
         fill_adaptation_gain: 0.0,
@@ -329,6 +331,72 @@ fn a_kickdown_with_time_to_spare_stretches_its_handover_within_the_shift_time_ta
     tr.time = cal.shift_time_target;
     let (late, _) = ShiftControl::stretched_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
     assert_eq!(late, ramp);
+}
+
+#[test]
+fn a_kickdown_short_of_time_raises_its_handover_rate_to_end_by_the_limit() {
+    // The plain ramp 0.221 s (353 N·m at 1600 N·m/s) with its ease, the sync and the end after
+    // it. Ending by the limit with time to spare: the plain ramp (no stretch). A little late:
+    // the ramp that ends the shift at the limit. Far too late: the ramp over the boost, and
+    // never below downshiftTorquePhaseTime; boost 1: always the plain ramp.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 1e5, 214.0);
+    let mut cal = ShiftCalibration {
+        downshift_handover_boost: 1.25,
+        ..calibration()
+    };
+    let mut tr = kickdown(0.0);
+    let (ramp, total) = ShiftControl::downshift_handover(&fb, &tr, &cal, HANDOVER_EASE_TIME);
+    let after = HANDOVER_EASE_TIME + cal.downshift_sync_time + cal.end_time;
+    let handover = |tr: &Transition, cal: &ShiftCalibration| {
+        ShiftControl::stretched_handover(&fb, tr, cal, HANDOVER_EASE_TIME)
+    };
+    tr.time = cal.shift_time_limit - after - 1.01 * ramp;
+    assert_eq!(handover(&tr, &cal), (ramp, total));
+    tr.time = cal.shift_time_limit - after - 0.9 * ramp;
+    let (short, short_total) = handover(&tr, &cal);
+    assert!((short - 0.9 * ramp).abs() < 1e-9, "{short} vs {ramp}");
+    assert!((short_total - (total - 0.1 * ramp)).abs() < 1e-9);
+    assert!((tr.time + short + after - cal.shift_time_limit).abs() < 1e-9);
+    tr.time = cal.shift_time_limit;
+    let (boosted, _) = handover(&tr, &cal);
+    assert!((boosted - ramp / 1.25).abs() < 1e-12, "{boosted} vs {ramp}");
+    cal.downshift_handover_boost = 5.0;
+    assert_eq!(handover(&tr, &cal).0, cal.downshift_torque_phase_time);
+    cal.downshift_handover_boost = 1.0;
+    assert_eq!(handover(&tr, &cal), (ramp, total));
+}
+
+#[test]
+fn a_kickdown_asks_the_source_for_the_release_its_rate_band_cuts_off() {
+    // Inertia phase, 0.1 s into a 0.25 s trajectory from 214 to 356 rad/s, the off-going
+    // element's last demand its whole load (100 N.m, no help given): with the input still at
+    // 214 rad/s the speed controller wants far less than the band its rate limit leaves (one
+    // rate step below the last demand), and the source is asked for the difference: the
+    // request rises by one step of the assist ratio times the help's rate. An input ahead of
+    // its trajectory (below the flare guard) asks for nothing, nor does an assist ratio of 0.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let cal = ShiftCalibration {
+        downshift_assist_ratio: 1.5,
+        ..calibration()
+    };
+    let step = 1.5 * cal.downshift_torque_rate / RATIOS[0] * 1e-3;
+    let request = |w_in: f64, cal: &ShiftCalibration| {
+        let fb = feedback(&maps, &factors, 1e5, w_in);
+        let mut tr = kickdown(100.0);
+        tr.phase_time = 0.1;
+        let mut c = ShiftControl::new(Gear::Forward(2), cal);
+        c.downshift(&mut tr, &fb, cal, 1e-3);
+        c.torque_reduction_request
+    };
+    let r = request(214.0, &cal);
+    assert!((r + step).abs() < 1e-9, "lagging: one step asked, {r}");
+    assert_eq!(request(340.0, &cal), 0.0, "ahead: nothing asked");
+    let off = ShiftCalibration {
+        downshift_assist_ratio: 0.0,
+        ..cal.clone()
+    };
+    assert_eq!(request(214.0, &off), 0.0, "ratio 0: nothing asked");
 }
 
 #[test]
