@@ -1169,6 +1169,53 @@ fn inertia_feedforward_raises_a_light_upshift_oncoming_current() {
 }
 
 #[test]
+fn a_power_on_upshifts_element_holds_the_sources_torque_from_half_way() {
+    // Power-on 2 -> 3 at 100 N.m, the input already 2 rad/s above the new synchronous speed,
+    // ahead of its trajectory, the controller's integral wound down: it would take the oncoming
+    // C3 below the load.
+    // From half-way along the trajectory it carries at least the sources' torque, the
+    // reference torque less the reduction delivered (no source report: the whole 0.4 x
+    // 100 N.m), or what the sources report if that is less; before half-way it may go lower.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let cal = calibration();
+    let torque = |share: f64, source: Option<f64>| {
+        let mut fb = feedback(&maps, &factors, 1e5, 214.0);
+        let mut tr = upshift_2_3(Phase::Inertia);
+        let (_, w_to) = ShiftControl::synchronous(&fb, &tr);
+        fb.input_speed = w_to + 2.0;
+        fb.source = source.map(|t| SourceReport {
+            torque: t,
+            shortfall: 0.0,
+        });
+        tr.source_at_inertia = source.map(|_| SourceReport {
+            torque: 100.0,
+            shortfall: 0.0,
+        });
+        tr.phase_time =
+            cal.inertia_phase_ease_time + share * ShiftControl::trajectory_time(&fb, &tr, &cal);
+        tr.trajectory_offset = Some(0.0);
+        // The controller's integral wound down by the input running ahead.
+        tr.integral = -2.0;
+        let mut c = ShiftControl::new(Gear::Forward(2), &cal);
+        c.upshift(&mut tr, &fb, &cal, 1e-3);
+        (c.currents[Element::C3.index()] - 0.15) * 1000.0
+    };
+    let held = 100.0 * (1.0 - cal.torque_reduction_fraction);
+    assert!(
+        (torque(0.7, None) - held).abs() < 1e-6,
+        "{}",
+        torque(0.7, None)
+    );
+    assert!(torque(0.3, None) < held - 1.0, "{}", torque(0.3, None));
+    // The sources give 50 N.m (more than the reduction has come off): the floor is 50.
+    assert!(
+        (torque(0.7, Some(50.0)) - 50.0).abs() < 1e-6,
+        "{}",
+        torque(0.7, Some(50.0))
+    );
+}
+
+#[test]
 fn an_upshifts_oncoming_cap_stays_above_its_feedforward() {
     // As above with 1.0 kg.m2: the feedforward (some 350 N.m) is above the old cap, the larger
     // of pull_torque (here 50 N.m) and twice the load with the phase's margin; the element

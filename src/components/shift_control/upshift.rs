@@ -275,7 +275,25 @@ impl ShiftControl {
                 if x >= 1.0 {
                     tr.integral = tr.integral.max(0.0);
                 }
-                let mut u = speed_control(&mut tr.integral, e, h, base, 0.0, hi, cal);
+                // From half-way along the trajectory a power-on upshift's element carries at
+                // least the input torque the sources give now (the reference torque less the
+                // reduction delivered): below it the input runs up again. An input that reached
+                // the new synchronous speed's region ahead of its trajectory had the controller
+                // take the capacity below the load to let it wait, the engine ran it up again,
+                // and the capacity came back with the input's run-up (power-on 3 -> 4 at 3/4 load
+                // from 1200 rpm: 1.6 rad/s above synchronous, up by 3.3 rad/s, 10.8 -> 6.3 m/s³;
+                // at full load 18.9 -> 8.1; 3 -> 4 at full load from 2000 rpm 17.8 -> 6.1). The
+                // element then holds the input's speed while the trajectory catches up. From the
+                // start of the phase the floor also held the controller's first dip against the
+                // driveline's swing as the reduction begins (1 -> 2 at 3/4 load from 1200 rpm:
+                // 11.1 -> 15.3 m/s³; at 0.9 of the torque 12.9).
+                let floor = if tr.power_on && dir > 0.0 && pos >= 0.5 {
+                    let now = fb.source.map_or(f64::INFINITY, |s| s.torque);
+                    (load - achieved).min(now).max(0.0).min(hi)
+                } else {
+                    0.0
+                };
+                let mut u = speed_control(&mut tr.integral, e, h, base, floor, hi, cal);
                 // Past the new synchronous speed (the input ran through it on its own, e.g. an
                 // engine dragging itself down in a power-off upshift) the oncoming element must
                 // carry the load to lock, whatever the trajectory says.
