@@ -1113,7 +1113,7 @@
     </ScalarVariable>
     <!-- 267 -->
     <ScalarVariable name="shift.pullTorque" valueReference="267" description="Inertia phase: largest input torque the speed controller lets the oncoming element pull the input with (upshifts and coast downshifts), and the help it may give on power-on downshifts at light load (a larger value: quicker shifts, a deeper torque hole) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" min="0.0" max="2000.0" start="180.0"/>
+      <Real unit="N.m" min="0.0" max="2000.0" start="220.0"/>
     </ScalarVariable>
     <!-- 268 -->
     <ScalarVariable name="shift.downshiftTorqueRate" valueReference="268" description="Power-on downshifts: largest rate of the gearbox output torque while the oncoming element takes over (the handover lasts at least the step from the old gear's output torque to the new gear's over this rate, and at least shift.downshiftTorquePhaseTime; 1800 N.m/s is 8 m/s3 of the default vehicle) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">

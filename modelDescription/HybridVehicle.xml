@@ -1619,7 +1619,7 @@
     </ScalarVariable>
     <!-- 366 -->
     <ScalarVariable name="gearbox.shift.pullTorque" valueReference="407" description="Inertia phase: largest input torque the speed controller lets the oncoming element pull the input with (upshifts and coast downshifts), and the help it may give on power-on downshifts at light load (a larger value: quicker shifts, a deeper torque hole) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" min="0.0" max="2000.0" start="180.0"/>
+      <Real unit="N.m" min="0.0" max="2000.0" start="220.0"/>
     </ScalarVariable>
     <!-- 367 -->
     <ScalarVariable name="engine.initialCoolantTemperature" valueReference="440" description="Engine coolant and oil temperature at the start (363.15 K = 90 C: fully warm, the friction of the fuel map; 296.15 K for a WLTP or FTP-75 cold start)" causality="parameter" variability="fixed" initial="exact">

@@ -31,11 +31,13 @@ power-on downshift the torque phase is the handover ramp, the step from the old 
 torque to the new gear's over downshiftTorqueRate (at least downshiftTorquePhaseTime) plus the
 40 ms over which its rate eases in and out, plus the synchronization, downshiftSyncTime, and the
 help's ramps add t_ramps. E.g. a kickdown 3 -> 2 at 30 N m from 3000 rpm: dw = 314 (2.14 / 1.48
-- 1) = 140 rad/s, T = 30 + 180 = 210 N m, t_min = 0.45 x 140 / 210 = 0.30 s, t_help = 180 x 2.14
-/ 1800 = 0.21 s, t_ramps = 180 x 0.21 / 210 = 0.18 s, bound 0.113 + (0.1 + 0.04 + 0.07) + 0.04 +
-1.5 x 0.30 + 0.18 = 0.99 s (measured 0.73 s: the input needs less than the whole help). E.g. a coast 6 -> 4 at 2500 rpm: dw = 262 (1.156 /
-0.677 - 1) = 185 rad/s, T = 180 - 15 = 165 N m, t_min = 0.45 x 185 / 165 = 0.50 s, bound 0.113 +
-0.2 + 0.04 + 1.5 x 0.50 = 1.11 s: no calibration with pullTorque = 180 N m shifts it in 1.0 s.
+- 1) = 140 rad/s, T = 30 + 220 = 250 N m, t_min = 0.45 x 140 / 250 = 0.25 s, t_help = 220 x 2.14
+/ 1800 = 0.26 s, t_ramps = 220 x 0.26 / 250 = 0.23 s, bound 0.113 + (0.1 + 0.04 + 0.07) + 0.04 +
+1.5 x 0.25 + 0.23 = 0.97 s (measured 0.60 s: the input needs less than the whole help). E.g. a
+coast 6 -> 4 at 3500 rpm: dw = 367 (1.156 / 0.677 - 1) = 259 rad/s, T = 220 - 15 = 205 N m,
+t_min = 0.45 x 259 / 205 = 0.57 s, bound 0.113 + 0.2 + 0.04 + 1.5 x 0.57 = 1.21 s: no calibration
+with pullTorque = 220 N m shifts it in 1.0 s (from 2500 rpm, dw = 185 rad/s, it is in reach:
+0.96 s, measured 0.845 s; with the earlier default of 180 N m it was not, 1.11 s).
 A larger pullTorque buys time with a deeper torque hole.
 """
 
@@ -199,11 +201,11 @@ def test_shift_map_sample_meets_the_targets(make_gearbox, gearbox_md, kind, a, b
 
 def test_duration_limit_is_one_second_where_it_is_in_reach(gearbox_md):
     """The bound only relaxes the target where the physics does: a mid-load upshift and a
-    kickdown at 100 N m from 2000 rpm keep 1.0 s; the coast 6 -> 4 of the module docstring, whose
-    speed step the pull torque cannot make in time, does not."""
+    kickdown at 100 N m from 2000 rpm keep 1.0 s; the coast 6 -> 4 from 3500 rpm of the module
+    docstring, whose speed step the pull torque cannot make in time, does not."""
     assert duration_limit("up", 2, 3, 100.0, 3000.0, gearbox_md) == MAX_DURATION
     assert duration_limit("kick", 2, 1, 100.0, 2000.0, gearbox_md) == MAX_DURATION
-    assert duration_limit("coast", 6, 4, -15.0, 2500.0, gearbox_md) > 1.1
+    assert duration_limit("coast", 6, 4, -15.0, 3500.0, gearbox_md) > 1.1
 
 
 # --------------------------------------------------------------------------------------------
