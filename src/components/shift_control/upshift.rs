@@ -283,10 +283,14 @@ impl ShiftControl {
                 // and the capacity came back with the input's run-up (power-on 3 -> 4 at 3/4 load
                 // from 1200 rpm: 1.6 rad/s above synchronous, up by 3.3 rad/s, 10.8 -> 6.3 m/s³;
                 // at full load 18.9 -> 8.1; 3 -> 4 at full load from 2000 rpm 17.8 -> 6.1). The
-                // element then holds the input's speed while the trajectory catches up. From the
-                // start of the phase the floor also held the controller's first dip against the
-                // driveline's swing as the reduction begins (1 -> 2 at 3/4 load from 1200 rpm:
-                // 11.1 -> 15.3 m/s³; at 0.9 of the torque 12.9).
+                // element then holds the input's speed while the trajectory catches up. Where the
+                // plant reports the sources' torque and it is less (a hybrid controller lowering
+                // its request in the middle of the shift), the floor is that: held at the
+                // reference torque less the reduction, the element pulled such an input down
+                // hard (WLTC 1 -> 2 at 21.5 s and 401.1 s: 10.2 -> 14.9 and 13.4 -> 17.9 m/s³).
+                // From the start of the phase the floor also held the controller's first dip
+                // against the driveline's swing as the reduction begins (1 -> 2 at 3/4 load from
+                // 1200 rpm: 11.1 -> 15.3 m/s³; at 0.9 of the torque 12.9).
                 let floor = if tr.power_on && dir > 0.0 && pos >= 0.5 {
                     let now = fb.source.map_or(f64::INFINITY, |s| s.torque);
                     (load - achieved).min(now).max(0.0).min(hi)
