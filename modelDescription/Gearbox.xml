@@ -781,7 +781,7 @@
     </ScalarVariable>
     <!-- 174 -->
     <ScalarVariable name="shift.torquePhaseTime" valueReference="174" description="Torque phase: time over which the oncoming element takes over the load and the off-going one is released (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.001" max="5.0" start="0.2"/>
+      <Real unit="s" min="0.001" max="5.0" start="0.15"/>
     </ScalarVariable>
     <!-- 175 -->
     <ScalarVariable name="shift.torqueMargin" valueReference="175" description="Torque phase: oncoming capacity at its end, as a fraction above the torque it must carry in the new gear (a coast downshift's handover rises to a quarter of it half-way and ends at the load itself: there an element short of the load only lets the input lag, while in an upshift the engine would flare) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
@@ -1222,6 +1222,10 @@
     <!-- 294 -->
     <ScalarVariable name="shift.shiftTimeLimit" valueReference="294" description="Power-on downshifts: time from the demand by which the shift should be over at the latest, its sync (shift.downshiftSyncTime) and end (shift.endTime) included; a handover that would end it later runs faster, up to shift.downshiftHandoverBoost times shift.downshiftTorqueRate (where shift.shiftTimeTarget is the time a kickdown with time to spare stretches its handover to) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.0" max="5.0" start="0.95"/>
+    </ScalarVariable>
+    <!-- 295 -->
+    <ScalarVariable name="shift.engagementTime" valueReference="295" description="Engagements (a gear from neutral, the transmission lock or reverse, e.g. a launch, and shifts that swap more than one element): time over which the engaging elements' current ramps from the fill-hold to the holding current and the elements the new gear does not use are released; the engagement's torque rises with it (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.001" max="5.0" start="0.2"/>
     </ScalarVariable>
   </ModelVariables>
 

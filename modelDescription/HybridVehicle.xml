@@ -1259,7 +1259,7 @@
     </ScalarVariable>
     <!-- 276 -->
     <ScalarVariable name="gearbox.shift.torquePhaseTime" valueReference="276" description="Torque phase: time over which the oncoming element takes over the load and the off-going one is released (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0.001" max="5.0" start="0.2"/>
+      <Real unit="s" min="0.001" max="5.0" start="0.15"/>
     </ScalarVariable>
     <!-- 277 -->
     <ScalarVariable name="gearbox.shift.torqueMargin" valueReference="277" description="Torque phase: oncoming capacity at its end, as a fraction above the torque it must carry in the new gear (a coast downshift's handover rises to a quarter of it half-way and ends at the load itself: there an element short of the load only lets the input lag, while in an upshift the engine would flare) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
@@ -1888,6 +1888,10 @@
     <!-- 504 -->
     <ScalarVariable name="gearbox.shift.shiftTimeLimit" valueReference="504" description="Power-on downshifts: time from the demand by which the shift should be over at the latest, its sync (gearbox.shift.downshiftSyncTime) and end (gearbox.shift.endTime) included; a handover that would end it later runs faster, up to gearbox.shift.downshiftHandoverBoost times gearbox.shift.downshiftTorqueRate (where gearbox.shift.shiftTimeTarget is the time a kickdown with time to spare stretches its handover to) (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.0" max="5.0" start="0.95"/>
+    </ScalarVariable>
+    <!-- 505 -->
+    <ScalarVariable name="gearbox.shift.engagementTime" valueReference="505" description="Engagements (a gear from neutral, the transmission lock or reverse, e.g. a launch, and shifts that swap more than one element): time over which the engaging elements' current ramps from the fill-hold to the holding current and the elements the new gear does not use are released; the engagement's torque rises with it (tunable: a new value takes effect at the next shift, a running shift ends with the value it started with)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.001" max="5.0" start="0.2"/>
     </ScalarVariable>
   </ModelVariables>
 

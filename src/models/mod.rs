@@ -122,10 +122,10 @@ mod tests {
     #[test]
     fn every_tunable_parameter_reaches_its_model() {
         assert_eq!(tunables_reach_the_model::<clutch::Clutch>(), 0);
-        assert_eq!(tunables_reach_the_model::<gearbox::Gearbox>(), 46);
+        assert_eq!(tunables_reach_the_model::<gearbox::Gearbox>(), 47);
         assert_eq!(
             tunables_reach_the_model::<hybrid_vehicle::HybridVehicle>(),
-            47 // gearbox.shift.* and battery.auxiliaryPower
+            48 // gearbox.shift.* and battery.auxiliaryPower
         );
         assert_eq!(
             tunables_reach_the_model::<hybrid_controller::HybridController>(),

@@ -72,6 +72,7 @@ macro_rules! read_shift_settings {
                 fill_hold_current: values.real(s::FILL_HOLD_CURRENT),
                 fill_hold_time: values.real(s::FILL_HOLD_TIME),
                 torque_phase_time: values.real(s::TORQUE_PHASE_TIME),
+                engagement_time: values.real(s::ENGAGEMENT_TIME),
                 torque_margin: values.real(s::TORQUE_MARGIN),
                 breakaway_margin: values.real(s::BREAKAWAY_MARGIN),
                 downshift_handover_stretch: values.real(s::DOWNSHIFT_HANDOVER_STRETCH),

@@ -90,7 +90,7 @@ def test_neutral_without_drag_transmits_nothing(make_gearbox, case):
 
 def test_neutral_at_runtime_releases_the_load(make_gearbox):
     """3rd gear under load (engine 150 N m, vehicle), neutral=true at t = 0.5 s: once the
-    release is over (torquePhaseTime 0.2 s) all elements are open, the gear output is 0, the
+    release is over (at most torquePhaseTime, 0.15 s) all elements are open, the gear output is 0, the
     output torque is drag only, and the unloaded engine runs up."""
     dt = start_drivetrain(make_gearbox, 3, 200.0, name="neutral-runtime")
     k_n = 500

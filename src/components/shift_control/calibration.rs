@@ -11,7 +11,13 @@ pub struct ShiftCalibration {
     pub fill_hold_current: f64,
     /// Longest time the fill-hold current is held when no fill is detected [s].
     pub fill_hold_time: f64,
+    /// Oncoming-controlled shifts (upshifts and coast downshifts): the longest torque phase [s]
+    /// (see `torque_phase_rate`).
     pub torque_phase_time: f64,
+    /// Engagements (a gear from neutral, the transmission lock or reverse, e.g. a launch): time
+    /// over which the engaging elements' current ramps from the fill-hold to the holding
+    /// current, and the elements the new gear does not use are released [s].
+    pub engagement_time: f64,
     pub torque_margin: f64,
     /// Off-going-controlled shifts: the off-going element's capacity at the end of the fill
     /// pulse, as a fraction above its load, from where it falls at `downshift_torque_rate`

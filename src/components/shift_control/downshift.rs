@@ -55,6 +55,9 @@ impl ShiftControl {
         let hi = t_ref * (1.0 + cal.torque_margin) + FLARE_GUARD_GAIN * flare;
         match tr.phase {
             Phase::Fill => {
+                if d < 0.0 && tr.source_at_inertia.is_none() {
+                    tr.source_at_inertia = fb.source;
+                }
                 // The off-going pressure falls to just above what it must hold within the pulse,
                 // the shortest the fill can be: the engine may run up as soon as it is filled.
                 // Just above is `breakaway_margin` (0.05), not the torque phase's margin (0.2):
@@ -394,6 +397,20 @@ impl ShiftControl {
     /// over 0.4 s, 1.141 s). At `COAST_HELP_SHARE` 0.8, 0.875, 0.95 and 1: the map 465, 466,
     /// 465, 463 of 480 (at 1 a coast 2 -> 4 at 1/4 load locks twice); in kickdowns too (0.75, 0.875)
     /// 464-465, the 2 -> 1 at 1/4 load from 1200 rpm 8.8 -> 10.9 m/s³.
+    ///
+    /// The help is to be gone short of synchronous by the input's stop distance: once it is,
+    /// the load alone still decelerates the input at a_l = T_load / J ([`Self::coast_load`]),
+    /// and the off-going element's demand, rising from zero to the load at
+    /// `downshift_torque_rate` of output torque through the old gear (ȧ = rate / (r_from J)),
+    /// lets it cover a_l² / (2 ȧ) more; the handover's own ramp over
+    /// `downshift_torque_phase_time` (T) takes a_l T / 2 of that. Counted to synchronous, a
+    /// high load arrived there decelerating and ran past it, and the off-going element's speed
+    /// controller caught it in the handover (coast 1 -> 2 at 3/4 load from 4600 rpm: some
+    /// 120 N·m of engine drag and regeneration, a stop distance of 36 rad/s, 21 after the
+    /// handover's share, the input 7 rad/s past the offset: 12.5 -> 9.6 m/s³; from 3000 rpm
+    /// 10.5 -> 9.4). Without the handover's share the light loads, whose help does most of the
+    /// speed change, were late (coast 1 -> 2 at 1/4 and 1/2 load from 4700 rpm: 0.99 -> 1.04 s
+    /// and 0.95 -> 1.03 s; with it 0.996 and 0.990 s).
     pub(super) fn coast_help_limit(
         fb: &Feedback,
         tr: &Transition,
@@ -404,7 +421,27 @@ impl ShiftControl {
         let j = cal.inertia_run_on_downshift.max(1e-3);
         let a_now = (-Self::slip_acceleration(fb, tr)).max(1.0);
         let a_free = ((-fb.drive_torque).max(0.0) / j).min(a_now);
+        let a_load = (Self::coast_load(fb, tr) / j).min(a_now);
+        let rise = cal.downshift_torque_rate / (Self::ratio_of(fb, tr.from) * j);
+        let stop = (a_load * a_load / (2.0 * rise)
+            - 0.5 * a_load * cal.downshift_torque_phase_time)
+            .max(0.0);
+        let to_go = (to_go - stop).max(0.0);
         COAST_HELP_SHARE * 2.0 * fade_rate * to_go / (a_now + a_free)
+    }
+
+    /// A coast upshift's load on the input [N·m]: the input torque measured when the shift
+    /// began, plus what the sources' drag has grown by since, where the plant reports them (an
+    /// MG at its power limit regenerates more as the input slows: coast 1 -> 2 at 3/4 load from
+    /// 4600 rpm, 76 -> 98 N·m within the inertia phase).
+    pub(super) fn coast_load(fb: &Feedback, tr: &Transition) -> f64 {
+        let growth = match (fb.source, tr.source_at_inertia) {
+            (Some(now), Some(start)) => {
+                (start.torque - now.torque).clamp(-tr.measured_torque, tr.reference_torque)
+            }
+            _ => 0.0,
+        };
+        (tr.measured_torque + growth).max(0.0)
     }
 
     /// Duration of the off-going-controlled inertia phase's smooth step [s]:

@@ -39,7 +39,7 @@
 //!   brings the engine down to synchronous along a smooth step over `downshift_sync_time` and
 //!   locks, once, without a step in output torque; *end*.
 //! * **Engagement** (from or to neutral, the transmission lock, reverse): elements not wanted
-//!   are released and the wanted ones are filled and ramped up.
+//!   are released and the wanted ones are filled and ramped up over `engagement_time`.
 //!
 //! A shift that differs by more than one element goes through the intermediate gears; the
 //! skip shifts 6↔4, 5↔3 and 4↔2 swap one element and run directly. Capacity targets are
@@ -113,9 +113,10 @@ struct Transition {
     /// Oncoming-controlled inertia phases: the input's (predicted) speed less the old
     /// synchronous speed at the start of the phase [rad/s], from which the target starts.
     trajectory_offset: Option<f64>,
-    /// Oncoming-controlled inertia phases: the torque sources' report at the start of the
-    /// phase (where the plant gives it), from which the reduction delivered and a coast
-    /// downshift's change of the sources' shortfall count.
+    /// The torque sources' report (where the plant gives it) at the start of an
+    /// oncoming-controlled inertia phase, from which the reduction delivered and a coast
+    /// downshift's change of the sources' shortfall count, or at the start of a coast upshift,
+    /// from which its load's growth counts ([`ShiftControl::coast_load`]).
     source_at_inertia: Option<SourceReport>,
     /// Off-going-controlled shifts: the output's acceleration [rad/s²] (filtered) at the end of
     /// the fill pulse, in the old gear (see `pace_torque`).
@@ -306,7 +307,10 @@ const PAST_END_TIME: f64 = 0.15;
 
 /// Share of the kinematic help limit a coast upshift uses (see `coast_help_limit`): below 1,
 /// the margin for the element's capacity lagging its current and the filtered acceleration.
-const COAST_HELP_SHARE: f64 = 0.875;
+/// (With the limit's stop distance, the shift map at 0.75, 0.8, 0.825, 0.85 and 0.9: 479, 480,
+/// 480, 480 and 479 of 480; at 0.75 the coast 1 -> 2 at 1/4 load from 4700 rpm takes 1.006 s,
+/// at 0.9 the coast 1 -> 2 at 3/4 load from 4600 rpm peaks at 10.3 m/s³.)
+const COAST_HELP_SHARE: f64 = 0.825;
 
 /// Shortest torque phase of an upshift [s]: the valve and piston lag the command by some
 /// 20–30 ms, and a handover quicker than about twice that no longer follows its ramp.
@@ -868,7 +872,7 @@ impl ShiftControl {
             let bit = 1 << i;
             if wanted & bit == 0 {
                 // Release what the new gear does not use.
-                self.currents[i] = ramp(tr.initial_current[i], 0.0, tr.time, cal.torque_phase_time);
+                self.currents[i] = ramp(tr.initial_current[i], 0.0, tr.time, cal.engagement_time);
             } else if had & bit != 0 {
                 self.currents[i] = cal.hold_current;
             } else if fb.locked[i] {
@@ -884,7 +888,7 @@ impl ShiftControl {
                         cal.fill_hold_current,
                         cal.hold_current,
                         tr.phase_time,
-                        cal.torque_phase_time,
+                        cal.engagement_time,
                     ),
                     _ => cal.hold_current,
                 };
@@ -894,7 +898,7 @@ impl ShiftControl {
             Phase::Fill if tr.phase_time + 0.5 * h >= fill_time || wanted & !had == 0 => {
                 Self::next_phase(tr, Phase::Torque, &self.currents);
             }
-            Phase::Torque if tr.phase_time >= cal.torque_phase_time => {
+            Phase::Torque if tr.phase_time >= cal.engagement_time => {
                 Self::next_phase(tr, Phase::End, &self.currents);
             }
             Phase::End => return true,

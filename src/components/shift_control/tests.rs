@@ -10,6 +10,7 @@ fn calibration() -> ShiftCalibration {
         fill_hold_current: 0.17,
         fill_hold_time: 0.08,
         torque_phase_time: 0.2,
+        engagement_time: 0.2,
         torque_margin: 0.2,
         breakaway_margin: 0.05,
         downshift_handover_stretch: 1.0,
@@ -877,6 +878,58 @@ fn a_coast_upshifts_help_fades_with_the_deceleration_it_gives() {
 }
 
 #[test]
+fn a_coast_upshifts_help_is_gone_short_of_synchronous_by_the_loads_stop_distance() {
+    // 120 N.m of load on J = 0.4 kg.m2 decelerate the input at 300 rad/s2 once the help is
+    // gone; the off-going element's torque rises to it at 1600 N.m/s through r_1 = 3.53
+    // (1133 rad/s3), so the input covers 300^2 / (2 x 1133) = 39.7 rad/s more, of which the
+    // handover over 0.1 s takes 300 x 0.1 / 2 = 15: the help must be gone 24.7 rad/s short.
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let mut fb = feedback(&maps, &factors, 1e5, 300.0);
+    fb.drive_torque = 0.0;
+    let cal = ShiftCalibration {
+        inertia_run_on_downshift: 0.4,
+        ..calibration()
+    };
+    let mut tr = coast_upshift_1_2(120.0);
+    tr.input_acceleration = -600.0;
+    tr.output_acceleration = 0.0;
+    let (to_go, rate) = (50.0, 800.0);
+    let rise = 1600.0 / (3.53 * 0.4);
+    let limit_for = |load: f64| {
+        let a = load / 0.4;
+        let stop = a * a / (2.0 * rise) - 0.5 * a * 0.1;
+        COAST_HELP_SHARE * rate * 2.0 * (to_go - stop) / 600.0
+    };
+    let limit = ShiftControl::coast_help_limit(&fb, &tr, &cal, to_go, rate);
+    assert!((limit - limit_for(120.0)).abs() < 1e-9, "{limit}");
+    // The load grows with the sources' drag as the plant reports it (an MG regenerating more
+    // as the input slows: 80 -> 100 N.m, 140 N.m of load), and never below zero.
+    let report = |torque: f64| SourceReport {
+        torque,
+        shortfall: 0.0,
+    };
+    tr.source_at_inertia = Some(report(-80.0));
+    fb.source = Some(report(-100.0));
+    assert!((ShiftControl::coast_load(&fb, &tr) - 140.0).abs() < 1e-12);
+    let limit = ShiftControl::coast_help_limit(&fb, &tr, &cal, to_go, rate);
+    assert!((limit - limit_for(140.0)).abs() < 1e-9, "{limit}");
+    fb.source = Some(report(1000.0));
+    assert_eq!(ShiftControl::coast_load(&fb, &tr), 0.0);
+    // Within the stop distance no help is left; a light load's stop distance is no more than
+    // the handover takes (40 N.m: 4.4 - 5 rad/s), so its help counts to synchronous.
+    fb.source = None;
+    assert_eq!(
+        ShiftControl::coast_help_limit(&fb, &tr, &cal, 20.0, rate),
+        0.0
+    );
+    let mut tr_light = coast_upshift_1_2(40.0);
+    tr_light.input_acceleration = -600.0;
+    let limit = ShiftControl::coast_help_limit(&fb, &tr_light, &cal, to_go, rate);
+    let expected = COAST_HELP_SHARE * rate * 2.0 * to_go / 600.0;
+    assert!((limit - expected).abs() < 1e-9, "{limit} vs {expected}");
+}
+
+#[test]
 fn a_coast_upshifts_run_on_counts_only_the_deceleration_its_load_gives() {
     // The input decelerating at 600 rad/s2 with the oncoming element's help, 100 N.m of load:
     // once the help is gone the off-going element has only the load's 100 / 0.4 = 250 rad/s2
@@ -1494,4 +1547,36 @@ fn fill_ends_when_the_chamber_pressure_shows_the_piston_on_the_plates() {
     // A pressure that is high during the pulse (the flow still pushing) does not end it.
     let (pulse, fill) = run_fill(|k| if k < 35 { 5e5 } else { 1.0e5 });
     assert_eq!((pulse, fill), (35, 115));
+}
+
+#[test]
+fn an_engagement_ramps_over_the_engagement_time_not_the_torque_phase_time() {
+    // Neutral -> 1st (a launch): the fill (pulse + hold: nothing detected at zero pressure),
+    // then the engaging elements' ramp over `engagement_time` (0.3 s), whatever
+    // `torque_phase_time` (0.1 s) says.
+    let cal = ShiftCalibration {
+        engagement_time: 0.3,
+        torque_phase_time: 0.1,
+        ..calibration()
+    };
+    let (maps, factors) = (maps(), [[1.0; 5]; 7]);
+    let fb = feedback(&maps, &factors, 0.0, 0.0);
+    let mut control = ShiftControl::new(Gear::Neutral, &cal);
+    let h = 1e-3;
+    let (mut torque_steps, mut steps) = (0, 0);
+    while steps < 2000 {
+        control.step(Gear::Forward(1), &fb, &cal, h);
+        steps += 1;
+        if control.phase() == Phase::Torque {
+            torque_steps += 1;
+        }
+        if !control.active() {
+            break;
+        }
+    }
+    assert!(!control.active(), "the engagement must end");
+    assert!(
+        (torque_steps as f64 * h - 0.3).abs() <= 1.5 * h,
+        "{torque_steps} steps"
+    );
 }
