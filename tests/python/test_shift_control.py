@@ -35,9 +35,10 @@ help's ramps add t_ramps. E.g. a kickdown 3 -> 2 at 30 N m from 3000 rpm: dw = 3
 / 1800 = 0.26 s, t_ramps = 220 x 0.26 / 250 = 0.23 s, bound 0.113 + (0.1 + 0.04 + 0.07) + 0.04 +
 1.5 x 0.25 + 0.23 = 0.97 s (measured 0.60 s: the input needs less than the whole help). E.g. a
 coast 6 -> 4 at 3500 rpm: dw = 367 (1.156 / 0.677 - 1) = 259 rad/s, T = 220 - 15 = 205 N m,
-t_min = 0.45 x 259 / 205 = 0.57 s, bound 0.113 + 0.2 + 0.04 + 1.5 x 0.57 = 1.21 s: no calibration
-with pullTorque = 220 N m shifts it in 1.0 s (from 2500 rpm, dw = 185 rad/s, it is in reach:
-0.96 s, measured 0.845 s; with the earlier default of 180 N m it was not, 1.11 s).
+t_min = 0.45 x 259 / 205 = 0.57 s, bound 0.113 + 0.15 + 0.04 + 1.5 x 0.57 = 1.16 s (0.15 s the
+torque phase, torquePhaseTime): no calibration with pullTorque = 220 N m shifts it in 1.0 s
+(from 2500 rpm, dw = 185 rad/s, it is in reach: 0.91 s; with the earlier default of 180 N m
+it was not).
 A larger pullTorque buys time with a deeper torque hole.
 """
 
