@@ -508,9 +508,12 @@ impl ShiftControl {
     /// it the oncoming element helps, and its help fades on its own before synchronous. The
     /// whole deceleration taken as run-on held light loads back (coast 1 -> 2 at 1/4 load from
     /// 2000 rpm: 9.8 -> 14.9 m/s³); capped, the 3/4 and full load from 2000 rpm went from
-    /// 21.1 and 28.8 m/s³ to 10.1 and 9.7.
+    /// 21.1 and 28.8 m/s³ to 10.1 and 9.7. The load is the help limit's ([`Self::coast_load`]:
+    /// with what the sources' drag has grown by since the shift began; with the load measured
+    /// at the start alone, coast 1 -> 2 at full load from 4600 rpm peaked at 16.3 m/s³, with
+    /// its growth 10.9).
     pub(super) fn run_on(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration, d: f64) -> f64 {
-        let free = tr.measured_torque / cal.inertia_run_on_downshift.max(1e-9);
+        let free = Self::coast_load(fb, tr) / cal.inertia_run_on_downshift.max(1e-9);
         let a = (d * Self::slip_acceleration(fb, tr)).max(0.0);
         let a = if d < 0.0 { a.min(free) } else { a };
         if cal.inertia_run_on_downshift <= 0.0 || a == 0.0 {

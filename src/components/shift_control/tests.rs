@@ -946,6 +946,20 @@ fn a_coast_upshifts_run_on_counts_only_the_deceleration_its_load_gives() {
         (run_on - 250.0_f64.powi(2) / (2.0 * jerk)).abs() < 1e-9,
         "{run_on}"
     );
+    // The load counts what the sources' drag has grown by since the shift began (80 -> 120 N.m:
+    // 140 N.m, 350 rad/s2).
+    let report = |torque: f64| SourceReport {
+        torque,
+        shortfall: 0.0,
+    };
+    let mut fb_grown = feedback(&maps, &factors, 1e5, 250.0);
+    fb_grown.source = Some(report(-120.0));
+    tr.source_at_inertia = Some(report(-80.0));
+    let run_on = ShiftControl::run_on(&fb_grown, &tr, &cal, -1.0);
+    assert!(
+        (run_on - 350.0_f64.powi(2) / (2.0 * jerk)).abs() < 1e-9,
+        "{run_on}"
+    );
     // Accelerating, it does not run on.
     tr.input_acceleration = 600.0;
     assert_eq!(ShiftControl::run_on(&fb, &tr, &cal, -1.0), 0.0);
