@@ -422,7 +422,7 @@ impl ShiftControl {
         let a_now = (-Self::slip_acceleration(fb, tr)).max(1.0);
         let a_free = ((-fb.drive_torque).max(0.0) / j).min(a_now);
         let a_load = (Self::coast_load(fb, tr) / j).min(a_now);
-        let rise = cal.downshift_torque_rate / (Self::ratio_of(fb, tr.from) * j);
+        let rise = Self::offgoing_jerk(fb, tr, cal);
         let stop = (a_load * a_load / (2.0 * rise)
             - 0.5 * a_load * cal.downshift_torque_phase_time)
             .max(0.0);
@@ -519,9 +519,15 @@ impl ShiftControl {
         if cal.inertia_run_on_downshift <= 0.0 || a == 0.0 {
             return 0.0;
         }
-        let jerk = cal.downshift_torque_rate
-            / (Self::ratio_of(fb, tr.from) * cal.inertia_run_on_downshift);
-        a * a / (2.0 * jerk)
+        a * a / (2.0 * Self::offgoing_jerk(fb, tr, cal))
+    }
+
+    /// How fast [rad/s³] the off-going element can take the input's acceleration away: its
+    /// demand rises at `downshift_torque_rate` of output torque through the old gear, on the
+    /// input-side inertia `inertia_run_on_downshift` (at least 1e-3 kg·m²).
+    pub(super) fn offgoing_jerk(fb: &Feedback, tr: &Transition, cal: &ShiftCalibration) -> f64 {
+        cal.downshift_torque_rate
+            / (Self::ratio_of(fb, tr.from) * cal.inertia_run_on_downshift.max(1e-3))
     }
 
     /// The input's acceleration relative to the new synchronous speed [rad/s²] (both filtered

@@ -59,6 +59,14 @@ fn maps() -> [CapacityMap; 5] {
 
 const RATIOS: [f64; 7] = [3.53, 2.14, 1.48, 1.16, 0.87, 0.68, -3.09];
 
+/// The torque sources' report of `torque` [N·m], nothing short of what was asked.
+fn report(torque: f64) -> SourceReport {
+    SourceReport {
+        torque,
+        shortfall: 0.0,
+    }
+}
+
 fn feedback<'a>(
     maps: &'a [CapacityMap; 5],
     factors: &'a [[f64; 5]; 7],
@@ -521,10 +529,6 @@ fn an_upshifts_oncoming_feedforward_takes_off_the_reduction_as_far_as_the_source
     let cal = calibration();
     let reduction = cal.torque_reduction_fraction * 100.0;
     assert!(reduction > 1.0, "{reduction}");
-    let report = |torque: f64| SourceReport {
-        torque,
-        shortfall: 0.0,
-    };
     let oncoming_current = |source: Option<f64>, at_start: Option<f64>| {
         let mut fb = feedback(&maps, &factors, 1e5, 150.0);
         fb.source = source.map(report);
@@ -904,10 +908,6 @@ fn a_coast_upshifts_help_is_gone_short_of_synchronous_by_the_loads_stop_distance
     assert!((limit - limit_for(120.0)).abs() < 1e-9, "{limit}");
     // The load grows with the sources' drag as the plant reports it (an MG regenerating more
     // as the input slows: 80 -> 100 N.m, 140 N.m of load), and never below zero.
-    let report = |torque: f64| SourceReport {
-        torque,
-        shortfall: 0.0,
-    };
     tr.source_at_inertia = Some(report(-80.0));
     fb.source = Some(report(-100.0));
     assert!((ShiftControl::coast_load(&fb, &tr) - 140.0).abs() < 1e-12);
@@ -948,10 +948,6 @@ fn a_coast_upshifts_run_on_counts_only_the_deceleration_its_load_gives() {
     );
     // The load counts what the sources' drag has grown by since the shift began (80 -> 120 N.m:
     // 140 N.m, 350 rad/s2).
-    let report = |torque: f64| SourceReport {
-        torque,
-        shortfall: 0.0,
-    };
     let mut fb_grown = feedback(&maps, &factors, 1e5, 250.0);
     fb_grown.source = Some(report(-120.0));
     tr.source_at_inertia = Some(report(-80.0));
@@ -1250,14 +1246,8 @@ fn a_power_on_upshifts_element_holds_the_sources_torque_from_half_way() {
         let mut tr = upshift_2_3(Phase::Inertia);
         let (_, w_to) = ShiftControl::synchronous(&fb, &tr);
         fb.input_speed = w_to + 2.0;
-        fb.source = source.map(|t| SourceReport {
-            torque: t,
-            shortfall: 0.0,
-        });
-        tr.source_at_inertia = source.map(|_| SourceReport {
-            torque: 100.0,
-            shortfall: 0.0,
-        });
+        fb.source = source.map(report);
+        tr.source_at_inertia = source.map(|_| report(100.0));
         tr.phase_time =
             cal.inertia_phase_ease_time + share * ShiftControl::trajectory_time(&fb, &tr, &cal);
         tr.trajectory_offset = Some(0.0);
